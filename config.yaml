@@ -1,0 +1,128 @@
+# runflat study configuration: the shipped study re-runs Houben (2006), DCT 2006.112.
+# Every value here reaches the scripts through Snakemake `params:`, so editing it
+# reruns exactly what depends on it. Validated against workflow/schemas/config.schema.yaml.
+
+# ---------------------------------------------------------------- tyres --------
+# One block per tyre. `footprint` names a table (Fz_N, half_length_m) or
+# `footprint_images` an image index (tyre, Fz_N, file, mm_per_pixel); exactly one.
+tyres:
+  MP:
+    name: Michelin Pilot HX
+    run_flat: false
+    unloaded_radius_m: 0.318
+    unsprung_mass_front_kg: 45.0
+    unsprung_mass_rear_kg: 40.0
+    cleat: data/cleat/MP.csv
+    stiffness: data/stiffness/MP.csv
+    footprint: data/footprint/MP.csv
+  DS:
+    name: Dunlop SP Sport 2000*E
+    run_flat: false
+    unloaded_radius_m: 0.314
+    unsprung_mass_front_kg: 45.0
+    unsprung_mass_rear_kg: 40.0
+    cleat: data/cleat/DS.csv
+    stiffness: data/stiffness/DS.csv
+    footprint: data/footprint/DS.csv
+  BT:
+    name: Bridgestone Turanza RFT
+    run_flat: true
+    unloaded_radius_m: 0.319
+    unsprung_mass_front_kg: 47.5
+    unsprung_mass_rear_kg: 42.5
+    cleat: data/cleat/BT.csv
+    stiffness: data/stiffness/BT.csv
+    footprint: data/footprint/BT.csv
+  GE:
+    name: Goodyear Eagle NCT5 EMT
+    run_flat: true
+    unloaded_radius_m: 0.317
+    unsprung_mass_front_kg: 47.5
+    unsprung_mass_rear_kg: 42.5
+    cleat: data/cleat/GE.csv
+    stiffness: data/stiffness/GE.csv
+    footprint: data/footprint/GE.csv
+
+# ---------------------------------------------------------------- roads --------
+# A road is a measured file (`file`, optionally scaled by `scale`) or an ISO 8608
+# random profile (`iso8608`: `class` letter or `gd_n0_m3`, plus `waviness`,
+# `length_m`, `spacing_m`, `seed`), each with the speeds it is driven at.
+roads:
+  "1":
+    file: data/road/measured_road.csv
+    scale: 1.0
+    speeds_kmh: [100, 120]
+  "2":
+    file: data/road/measured_road.csv
+    scale: 2.0
+    speeds_kmh: [80, 100]
+  "3":
+    file: data/road/measured_road.csv
+    scale: 4.0
+    speeds_kmh: [50, 80]
+  "4":
+    file: data/road/measured_road.csv
+    scale: 8.0
+    speeds_kmh: [30, 50]
+
+# ---------------------------------------------------------------- grid ---------
+# What is simulated: every tyre x road (at each of its speeds) x sprung mass.
+# The tyre order is the column order of the result tables.
+grid:
+  tyres: [MP, DS, BT, GE]
+  roads: ["1", "2", "3", "4"]
+  sprung_masses_kg: [520, 670]
+
+# ---------------------------------------------------------------- vehicle ------
+vehicle:
+  cog_to_front_axle_m: 1.0
+  cog_to_rear_axle_m: 1.6
+  pitch_inertia_kgm2: 1000.0
+  suspension_stiffness_front_N_per_m: 24000.0
+  suspension_stiffness_rear_N_per_m: 21500.0
+  suspension_damping_front_Ns_per_m: 1800.0
+  suspension_damping_rear_Ns_per_m: 1500.0
+  gravity_m_per_s2: 9.81
+
+# ---------------------------------------------------------------- identification
+identification:
+  # lmfit bounds of the dimensionless tandem-cam parameters (MODEL.md section 3)
+  bounds:
+    p_ls: [0.1, 2.0]
+    p_ae: [0.3, 6.0]
+    p_be: [0.3, 6.0]
+    p_ce: [1.0, 6.0]
+  # starting point of every fit
+  initial: {p_ls: 0.6, p_ae: 1.6, p_be: 1.4, p_ce: 1.7}
+  # which averaged set drives the simulations: `mean` (of the 9 per-test fits) or `joint`
+  use: mean
+
+# ---------------------------------------------------------------- road analysis
+road_analysis:
+  band_cycles_per_m: [0.011, 2.83]   # ISO 8608 fitting band
+  waviness: 2.0
+  welch_segment_m: 200.0             # Welch segment length for the displacement PSD
+
+# ---------------------------------------------------------------- simulation ---
+simulation:
+  time_step_s: 0.0005        # integrator step (RK4)
+  sample_rate_Hz: 1000       # output sample rate
+  lead_in_m: 30.0            # distance driven before statistics start (start-up transient)
+  keep_series: false         # keep the per-run time series after analysis
+
+# ---------------------------------------------------------------- analysis -----
+analysis:
+  welch_segment_s: 8.0
+  comfort_band_Hz: [0.5, 80.0]
+  psd_plot_band_Hz: [1.0, 100.0]
+  liftoff_warning_fraction: 0.05
+  total_stiffness_load_N: [0.0, 8000.0]
+
+# ---------------------------------------------------------------- extra studies
+studies:
+  uncertainty:
+    enabled: false
+    realisations: 20
+    seed: 2006
+  attribution:
+    enabled: false

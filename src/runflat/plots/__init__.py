@@ -1,0 +1,52 @@
+"""Figures of the study: one function per figure, all sharing :func:`style`.
+
+Each submodule holds the figures of one stage (``identification``,
+``roads``, ``results``, ...). Functions take data, return nothing and write
+the figure to the path given; they never compute physics.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+__all__ = ["style", "save"]
+
+_STYLE = {
+    "figure.dpi": 100,
+    "savefig.dpi": 110,
+    "font.size": 9,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "axes.spines.top": False,
+    "axes.spines.right": False,
+    "legend.frameon": False,
+    "lines.linewidth": 1.2,
+    # deterministic output: no timestamps or random ids in the files
+    "svg.hashsalt": "runflat",
+    "pdf.fonttype": 42,
+}
+
+
+def style():
+    """Apply the shared style and the non-interactive backend; return pyplot."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plt.rcParams.update(_STYLE)
+    return plt
+
+
+def save(fig, path):
+    """Save ``fig`` to ``path`` atomically (PNG without timestamp metadata) and close it."""
+    import matplotlib.pyplot as plt
+
+    from runflat.io import atomic_path
+
+    path = Path(path)
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, format=path.suffix.lstrip(".") or "png",
+                    metadata={"Software": None} if path.suffix == ".png" else None,
+                    bbox_inches="tight")
+    plt.close(fig)

@@ -1,0 +1,1 @@
+# rules of the analyse stage (to be written)

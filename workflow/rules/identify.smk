@@ -1,0 +1,114 @@
+# Stage 1: tyre parameter identification (MODEL.md sections 2-5).
+ALL_TYRES = list(config["tyres"])
+
+
+rule fit_stiffness:
+    """Quadratic vertical stiffness F = P1 d + P2 d^2 of one tyre."""
+    input:
+        tyre_inputs("stiffness"),
+    output:
+        fit="results/fits/stiffness/{tyre}.json",
+        figure="results/figures/identification/stiffness_{tyre}.png",
+    log:
+        "results/logs/fit_stiffness/{tyre}.log",
+    benchmark:
+        "results/benchmarks/fit_stiffness/{tyre}.tsv"
+    script:
+        "../../scripts/fit_stiffness.py"
+
+
+rule fit_contact_length:
+    """Half contact length a(F) = qa1 F + qa2 sqrt(F) of one tyre (table or image fits)."""
+    input:
+        footprint_input,
+    output:
+        "results/fits/contact/{tyre}.json",
+    params:
+        source=lambda w: "images" if "footprint_images" in config["tyres"][w.tyre] else "table",
+    log:
+        "results/logs/fit_contact_length/{tyre}.log",
+    benchmark:
+        "results/benchmarks/fit_contact_length/{tyre}.tsv"
+    script:
+        "../../scripts/fit_contact_length.py"
+
+
+rule fit_tandem:
+    """lmfit of the tandem-cam parameters to the 9 cleat tests of one tyre, per test and joint."""
+    input:
+        cleat=tyre_inputs("cleat"),
+        contact="results/fits/contact/{tyre}.json",
+    output:
+        conditions="results/fits/tandem/{tyre}_conditions.parquet",
+        parameters="results/fits/tandem/{tyre}_parameters.csv",
+        reproduction="results/fits/tandem/{tyre}_reproduction.csv",
+        report="results/fits/reports/{tyre}.txt",
+        figure="results/figures/identification/tandem_{tyre}.png",
+    params:
+        unloaded_radius_m=lambda w: config["tyres"][w.tyre]["unloaded_radius_m"],
+        bounds=config["identification"]["bounds"],
+        initial=config["identification"]["initial"],
+    log:
+        "results/logs/fit_tandem/{tyre}.log",
+    benchmark:
+        "results/benchmarks/fit_tandem/{tyre}.tsv"
+    script:
+        "../../scripts/fit_tandem.py"
+
+
+rule tyre_parameters:
+    """Gather one tyre's identified parameters into results/tyres/<TYRE>.json."""
+    input:
+        stiffness="results/fits/stiffness/{tyre}.json",
+        contact="results/fits/contact/{tyre}.json",
+        tandem="results/fits/tandem/{tyre}_parameters.csv",
+    output:
+        "results/tyres/{tyre}.json",
+    params:
+        tyre=lambda w: {"code": w.tyre, **config["tyres"][w.tyre]},
+        method=config["identification"]["use"],
+    log:
+        "results/logs/tyre_parameters/{tyre}.log",
+    benchmark:
+        "results/benchmarks/tyre_parameters/{tyre}.tsv"
+    script:
+        "../../scripts/tyre_parameters.py"
+
+
+rule fit_tables:
+    """The identification tables over all tyres, and the a(F) figure."""
+    input:
+        stiffness=expand("results/fits/stiffness/{tyre}.json", tyre=ALL_TYRES),
+        contact=expand("results/fits/contact/{tyre}.json", tyre=ALL_TYRES),
+        conditions=expand("results/fits/tandem/{tyre}_conditions.parquet", tyre=ALL_TYRES),
+        parameters=expand("results/fits/tandem/{tyre}_parameters.csv", tyre=ALL_TYRES),
+        reproduction=expand("results/fits/tandem/{tyre}_reproduction.csv", tyre=ALL_TYRES),
+    output:
+        stiffness="results/fits/stiffness.csv",
+        contact="results/fits/contact_length.csv",
+        conditions="results/fits/tandem_conditions.parquet",
+        parameters="results/fits/tandem_parameters.csv",
+        reproduction="results/fits/tandem_reproduction.csv",
+        figure="results/figures/identification/contact_length.png",
+    params:
+        tyres=ALL_TYRES,
+        load_range_N=[0.0, 6000.0],
+    log:
+        "results/logs/fit_tables/all.log",
+    benchmark:
+        "results/benchmarks/fit_tables/all.tsv"
+    script:
+        "../../scripts/fit_tables.py"
+
+
+FINAL += [
+    "results/fits/stiffness.csv",
+    "results/fits/contact_length.csv",
+    "results/fits/tandem_conditions.parquet",
+    "results/fits/tandem_parameters.csv",
+    "results/fits/tandem_reproduction.csv",
+    "results/figures/identification/contact_length.png",
+]
+FINAL += expand("results/figures/identification/stiffness_{tyre}.png", tyre=ALL_TYRES)
+FINAL += expand("results/figures/identification/tandem_{tyre}.png", tyre=ALL_TYRES)
+FINAL += expand("results/tyres/{tyre}.json", tyre=ALL_TYRES)

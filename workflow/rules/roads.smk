@@ -1,0 +1,1 @@
+# rules of the roads stage (to be written)

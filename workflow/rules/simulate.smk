@@ -1,0 +1,1 @@
+# rules of the simulate stage (to be written)
