@@ -83,12 +83,15 @@ rule fit_tables:
         conditions=expand("results/fits/tandem/{tyre}_conditions.parquet", tyre=ALL_TYRES),
         parameters=expand("results/fits/tandem/{tyre}_parameters.csv", tyre=ALL_TYRES),
         reproduction=expand("results/fits/tandem/{tyre}_reproduction.csv", tyre=ALL_TYRES),
+        footprints=[f"results/fits/footprints/{t}.csv" for t in ALL_TYRES
+                    if "footprint_images" in config["tyres"][t]],
     output:
         stiffness="results/fits/stiffness.csv",
         contact="results/fits/contact_length.csv",
         conditions="results/fits/tandem_conditions.parquet",
         parameters="results/fits/tandem_parameters.csv",
         reproduction="results/fits/tandem_reproduction.csv",
+        footprints="results/fits/footprints.csv",
         figure="results/figures/identification/contact_length.png",
     params:
         tyres=ALL_TYRES,
@@ -107,6 +110,7 @@ FINAL += [
     "results/fits/tandem_conditions.parquet",
     "results/fits/tandem_parameters.csv",
     "results/fits/tandem_reproduction.csv",
+    "results/fits/footprints.csv",
     "results/figures/identification/contact_length.png",
 ]
 FINAL += expand("results/figures/identification/stiffness_{tyre}.png", tyre=ALL_TYRES)
