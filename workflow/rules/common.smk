@@ -1,56 +1,13 @@
 # Helpers shared by all rules: config validation, the simulation grid, file names.
-import math
-
 import pandas as pd
-from snakemake.utils import validate
 
 
-def _normalise(cfg):
-    """YAML reads `1:` as an int key; road names are strings everywhere."""
-    if isinstance(cfg.get("roads"), dict):
-        cfg["roads"] = {str(k): v for k, v in cfg["roads"].items()}
-    grid = cfg.get("grid")
-    if isinstance(grid, dict) and isinstance(grid.get("roads"), list):
-        grid["roads"] = [str(r) for r in grid["roads"]]
-    return cfg
+from runflat.config import check as _check_config, load_yaml, normalise, validate as _validate
 
-
-class ConfigError(Exception):
-    pass
-
-
-def _check_config(cfg):
-    """Cross-checks the JSON schema cannot express; each names the key."""
-    tyres = cfg["tyres"]
-    roads = cfg["roads"]
-    for t in cfg["grid"]["tyres"]:
-        if t not in tyres:
-            raise ConfigError(f"config key grid.tyres: tyre '{t}' is not defined under 'tyres' "
-                              f"(defined: {sorted(tyres)})")
-    for r in cfg["grid"]["roads"]:
-        if r not in roads:
-            raise ConfigError(f"config key grid.roads: road '{r}' is not defined under 'roads' "
-                              f"(defined: {sorted(roads)})")
-    lo, hi = cfg["analysis"]["comfort_band_Hz"]
-    if not 0 < lo < hi:
-        raise ConfigError("config key analysis.comfort_band_Hz: needs 0 < low < high")
-    for key, rng in (("road_analysis.band_cycles_per_m", cfg["road_analysis"]["band_cycles_per_m"]),
-                     ("analysis.psd_plot_band_Hz", cfg["analysis"]["psd_plot_band_Hz"])):
-        if not 0 < rng[0] < rng[1]:
-            raise ConfigError(f"config key {key}: needs 0 < low < high")
-    for p, (blo, bhi) in cfg["identification"]["bounds"].items():
-        x0 = cfg["identification"]["initial"][p]
-        if not blo < bhi:
-            raise ConfigError(f"config key identification.bounds.{p}: lower bound must be below upper")
-        if not blo <= x0 <= bhi:
-            raise ConfigError(f"config key identification.initial.{p}: {x0} outside bounds [{blo}, {bhi}]")
-    sim = cfg["simulation"]
-    if sim["time_step_s"] > 1.0 / sim["sample_rate_Hz"]:
-        raise ConfigError("config key simulation.time_step_s: must not exceed 1/sample_rate_Hz")
-
-
-_normalise(config)
-validate(config, "../schemas/config.schema.yaml")
+for _f in workflow.configfiles:
+    load_yaml(_f)  # refuses duplicate keys (e.g. two tyres with one code)
+normalise(config)
+_validate(config, workflow.source_path("../schemas/config.schema.yaml"))
 _check_config(config)
 
 TYRES = list(config["grid"]["tyres"])

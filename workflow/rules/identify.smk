@@ -1,5 +1,6 @@
 # Stage 1: tyre parameter identification (MODEL.md sections 2-5).
-ALL_TYRES = list(config["tyres"])
+# tyres identified: those of the grid (a defined but unused tyre costs nothing)
+ALL_TYRES = TYRES
 
 
 rule fit_stiffness:

@@ -39,6 +39,7 @@ properties:
         stiffness: {$ref: "#/definitions/path"}
         footprint: {$ref: "#/definitions/path"}
         footprint_images: {$ref: "#/definitions/path"}
+      errorMessage: "name exactly one of 'footprint' (a table) or 'footprint_images' (an image index)"
       oneOf:
         - required: [footprint]
           not: {required: [footprint_images]}
@@ -72,11 +73,13 @@ properties:
             length_m: {$ref: "#/definitions/positive"}
             spacing_m: {$ref: "#/definitions/positive"}
             seed: {type: integer, minimum: 0}
+          errorMessage: "give exactly one of 'class' or 'gd_n0_m3'"
           oneOf:
             - required: [class]
               not: {required: [gd_n0_m3]}
             - required: [gd_n0_m3]
               not: {required: [class]}
+      errorMessage: "a road is either a measured 'file' or an 'iso8608' random profile, not both"
       oneOf:
         - required: [file]
           not: {required: [iso8608]}
