@@ -21,6 +21,7 @@ __all__ = [
     "step_basic_curve",
     "basic_curve",
     "two_point_follower",
+    "step_effective_road",
     "longitudinal_force",
 ]
 
@@ -54,6 +55,17 @@ class CamParameters:
         """Cam spacing ``l_s = p_ls * 2 a`` [m] for half contact length ``a`` [m]."""
         return self.p_ls * 2.0 * np.asarray(half_contact_length, dtype=float)
 
+    @property
+    def kappa(self):
+        """Dimensionless coefficient of the cam's lower edge near its bottom [-].
+
+        ``(b_e - z_e(x)) / r0 ~ kappa (|x| / r0)^c_e`` for ``|x| << a_e``, i.e.
+        ``kappa = p_be / (p_ce p_ae^p_ce)`` (MODEL.md section 5). For
+        ``c_e = 2`` it is half the curvature of the lower edge times ``r0``.
+        This, ``p_ce`` and ``p_ls`` are what 10-30 mm steps determine well.
+        """
+        return self.p_be / (self.p_ce * self.p_ae ** self.p_ce)
+
     def to_dict(self):
         return asdict(self)
 
@@ -75,6 +87,20 @@ def cam_shape(params, r0):
     return params.p_ae * r0, params.p_be * r0, params.p_ce
 
 
+def _check_cam(a_e, b_e, c_e):
+    if not (np.isfinite(a_e) and np.isfinite(b_e) and np.isfinite(c_e)):
+        raise ValueError(f"cam shape must be finite, got a_e={a_e}, b_e={b_e}, c_e={c_e}")
+    if a_e <= 0 or b_e <= 0 or c_e <= 0:
+        raise ValueError(f"cam shape must be positive, got a_e={a_e}, b_e={b_e}, c_e={c_e}")
+
+
+def _check_step(h, b_e):
+    h = np.asarray(h, dtype=float)
+    if np.any(~np.isfinite(h)) or np.any(h < 0) or np.any(h >= b_e):
+        raise ValueError(f"step height must satisfy 0 <= h < b_e = {b_e:g} m, got h={h}")
+    return h
+
+
 def cam_contour(x, a_e, b_e, c_e):
     """Depth of the cam's lower contour below the cam centre.
 
@@ -94,6 +120,7 @@ def cam_contour(x, a_e, b_e, c_e):
     numpy.ndarray
         ``z_e`` [m]; ``b_e`` at ``x = 0``, 0 at ``|x| = a_e``.
     """
+    _check_cam(a_e, b_e, c_e)
     u = np.abs(np.asarray(x, dtype=float)) / a_e
     with np.errstate(invalid="ignore"):
         inside = np.clip(1.0 - u**c_e, 0.0, None) ** (1.0 / c_e)
@@ -108,7 +135,7 @@ def step_rise_length(h, a_e, b_e, c_e):
     Parameters
     ----------
     h : float or array_like
-        Step height [m], ``0 <= h <= b_e``.
+        Step height [m], ``0 <= h < b_e``.
     a_e, b_e, c_e : float
         Cam shape [m], [m], [-].
 
@@ -116,8 +143,14 @@ def step_rise_length(h, a_e, b_e, c_e):
     -------
     float or numpy.ndarray
         ``l_b`` [m].
+
+    Raises
+    ------
+    ValueError
+        For a non-positive cam or a step outside ``[0, b_e)``.
     """
-    h = np.asarray(h, dtype=float)
+    _check_cam(a_e, b_e, c_e)
+    h = _check_step(h, b_e)
     return a_e * (1.0 - (1.0 - h / b_e) ** c_e) ** (1.0 / c_e)
 
 
@@ -144,13 +177,19 @@ def step_basic_curve(X, h, a_e, b_e, c_e, x_step=0.0):
     -------
     numpy.ndarray
         Basic curve ``B(X)`` [m].
+
+    Raises
+    ------
+    ValueError
+        For a non-positive cam or a step outside ``[0, b_e)`` (downward
+        steps are not covered by this closed form; use :func:`basic_curve`).
     """
     X = np.asarray(X, dtype=float)
     d = x_step - X
     l_b = step_rise_length(h, a_e, b_e, c_e)
     u = np.clip(d / a_e, 0.0, 1.0)
     rise = h - b_e + b_e * (1.0 - u**c_e) ** (1.0 / c_e)
-    return np.where(d <= 0.0, h, np.where(d < l_b, rise, 0.0))
+    return np.where(d <= 0.0, h, np.where(d < l_b, np.maximum(rise, 0.0), 0.0))
 
 
 def basic_curve(z, dx, a_e, b_e, c_e):
@@ -178,8 +217,9 @@ def basic_curve(z, dx, a_e, b_e, c_e):
         cuts into the road under its centre); on a flat road ``B = z``.
     """
     z = np.asarray(z, dtype=float)
-    if dx <= 0:
+    if not dx > 0:
         raise ValueError("dx must be positive")
+    _check_cam(a_e, b_e, c_e)
     m = int(np.floor(a_e / dx + 1e-9))
     offsets = np.arange(-m, m + 1)
     depth = cam_contour(offsets * dx, a_e, b_e, c_e) - b_e  # <= 0, 0 at the centre
@@ -224,6 +264,44 @@ def two_point_follower(X, x_grid, B, l_s):
     with np.errstate(divide="ignore", invalid="ignore"):
         tan_beta = np.where(l_s > 0, (rear - front) / l_s, 0.0)
     return w, tan_beta
+
+
+def step_effective_road(X, h, a_e, b_e, c_e, l_s, x_step=0.0):
+    """Effective height and slope over one upward step, in closed form.
+
+    The two-point follower (:func:`two_point_follower`) evaluated on the
+    closed-form step basic curve (:func:`step_basic_curve`) at exactly
+    ``X +- l_s/2``, without sampling ``B`` (MODEL.md section 3). This is the
+    model of a Flat Plank cleat test (section 5). Far ahead of the step
+    ``w = 0``, well past it ``w = h``; ``tan beta_y <= 0`` (the front cam
+    climbs first), non-zero only for ``x_step - l_b - l_s/2 < X < x_step + l_s/2``.
+
+    Parameters
+    ----------
+    X : array_like
+        Wheel-centre positions [m].
+    h : float
+        Step height [m], ``0 <= h < b_e``.
+    a_e, b_e, c_e : float
+        Cam shape [m], [m], [-].
+    l_s : float
+        Cam spacing [m], positive.
+    x_step : float
+        Position of the step edge [m].
+
+    Returns
+    -------
+    w : numpy.ndarray
+        Effective height [m].
+    tan_beta : numpy.ndarray
+        Tangent of the effective forward slope [-].
+    """
+    if not l_s > 0:
+        raise ValueError(f"cam spacing l_s must be positive, got {l_s}")
+    X = np.asarray(X, dtype=float)
+    front = step_basic_curve(X + 0.5 * l_s, h, a_e, b_e, c_e, x_step)
+    rear = step_basic_curve(X - 0.5 * l_s, h, a_e, b_e, c_e, x_step)
+    return 0.5 * (front + rear), (rear - front) / l_s
 
 
 def longitudinal_force(Fz, tan_beta):
