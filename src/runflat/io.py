@@ -36,6 +36,10 @@ __all__ = [
 ]
 
 
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
 class InputError(ValueError):
     """Bad input: names the file, the field and the problem.
 
@@ -281,28 +285,59 @@ def read_road(path, max_abs_height_m=1.0):
 def read_footprint_index(path):
     """Read the footprint-image index ``tyre, Fz_N, file, mm_per_pixel``.
 
+    Parameters
+    ----------
+    path : str or Path
+        CSV with ``tyre``, ``Fz_N`` [N], ``file`` (image, relative to the
+        index's folder) and ``mm_per_pixel`` [mm/pixel], one row per scan.
+
     Returns
     -------
     pandas.DataFrame
         With ``file`` resolved relative to the index's folder.
+
+    Raises
+    ------
+    InputError
+        On the generic problems of :func:`read_table`, a missing or empty
+        ``tyre``/``file``, a missing, non-numeric or non-positive
+        ``mm_per_pixel`` (the image concerned is named), loads that look like
+        kN, or two scans of one tyre at the same load.
     """
     path = Path(path)
-    num = read_table(path, ["Fz_N", "mm_per_pixel"], min_rows=1)
+    num = read_table(path, ["Fz_N"], min_rows=1)
     raw = pd.read_csv(path, dtype=str, skipinitialspace=True)
     raw.columns = [c.strip() for c in raw.columns]
-    for c in ("tyre", "file"):
+    for c in ("tyre", "file", "mm_per_pixel"):
         if c not in raw.columns:
-            raise InputError(path, c, "required column missing")
+            raise InputError(path, c, f"required column missing (found {list(raw.columns)})")
+    for c in ("tyre", "file"):
         if raw[c].isna().any():
             raise InputError(path, c, f"empty value in data row {int(raw[c].isna().idxmax()) + 1}")
-    if np.any(num["mm_per_pixel"] <= 0):
-        raise InputError(path, "mm_per_pixel", "must be positive")
+    files = raw["file"].str.strip()
+    text = raw["mm_per_pixel"].fillna("").str.strip()
+    scale = pd.to_numeric(text, errors="coerce").to_numpy(dtype=float)
+    bad = ~np.isfinite(scale) | (scale <= 0)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        what = "missing" if text.iloc[i] == "" else f"invalid ('{text.iloc[i]}'; must be > 0)"
+        raise InputError(path, "mm_per_pixel",
+                         f"{what} for image {files.iloc[i]} (data row {i + 1})")
+    if num["Fz_N"].max() < 50.0:
+        raise InputError(path, "Fz_N", "all loads below 50 N: the column is probably in kN")
+    _check_range(path, num, "Fz_N", 1.0, 1e5, "loads must be positive and in N")
     out = pd.DataFrame({
         "tyre": raw["tyre"].str.strip(),
         "Fz_N": num["Fz_N"],
-        "file": [str(path.parent / f.strip()) for f in raw["file"]],
-        "mm_per_pixel": num["mm_per_pixel"],
+        "file": [str(path.parent / f) for f in files],
+        "mm_per_pixel": scale,
     })
+    dup = out.duplicated(["tyre", "Fz_N"])
+    if dup.any():
+        i = int(np.flatnonzero(dup.to_numpy())[0])
+        raise InputError(path, "Fz_N",
+                         f"tyre '{out['tyre'].iloc[i]}' has two images at Fz_N = "
+                         f"{out['Fz_N'].iloc[i]:g} N (data row {i + 1})")
     return out
 
 
@@ -318,10 +353,13 @@ def atomic_path(path):
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    for stale in path.parent.glob(f".{path.name}.*.tmp"):  # left by a killed job
+        stale.unlink(missing_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     try:
         yield Path(tmp)
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp creates 0600; give the usual mode
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

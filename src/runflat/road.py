@@ -193,17 +193,20 @@ def displacement_psd(z, dx, segment_m):
 def fit_gd_n0(n, G, band, waviness=2.0, n0=N0, bands_per_octave=3):
     """Fit ``G_d(n0)`` of the ISO 8608 line of fixed waviness to an estimated PSD.
 
-    The estimate is first averaged (linearly) in fractional-octave bands that
-    tile ``band``, then a straight line of slope ``-waviness`` is fitted in
-    log-log to the band averages by least squares (MODEL.md section 6)::
+    A straight line of slope ``-waviness`` is fitted in log-log by least
+    squares (MODEL.md section 6) to the estimate averaged in fractional-octave
+    bands that tile ``band``::
 
-        log G_d(n0) = mean_b [ log Gbar_b + w log(n_b / n0) ],
+        log G_d(n0) = mean_b log( mean_{n_i in b} G(n_i) (n_i / n0)^w ).
 
-    with ``n_b`` the geometric centre of band ``b``. Band averaging gives
-    every octave the same weight (raw Welch bins are linearly spaced and would
-    let the top octave dominate) and, by averaging before taking logarithms,
-    keeps the fit free of the downward bias of the logarithm of a noisy
-    estimate. Bands holding no frequency of the estimate are skipped.
+    Each estimate is first brought to ``n0`` along the fixed slope, then the
+    values are averaged linearly inside each band, then their logarithms over
+    the bands. Band averaging gives every octave the same weight (raw Welch
+    bins are linearly spaced and would let the top octave dominate), and
+    averaging before taking logarithms keeps the fit free of the downward
+    bias of the logarithm of a noisy estimate. The fit returns ``G_d(n0)``
+    exactly for a PSD that is an exact power law of slope ``-w``. Bands
+    holding no frequency of the estimate are skipped.
 
     Parameters
     ----------
@@ -242,14 +245,13 @@ def fit_gd_n0(n, G, band, waviness=2.0, n0=N0, bands_per_octave=3):
     idx[n == hi] = n_bands - 1
     inside = (idx >= 0) & (idx < n_bands) & (G > 0)
     counts = np.bincount(idx[inside], minlength=n_bands)
-    sums = np.bincount(idx[inside], weights=G[inside], minlength=n_bands)
+    at_n0 = G[inside] * (n[inside] / n0) ** waviness
+    sums = np.bincount(idx[inside], weights=at_n0, minlength=n_bands)
     used = counts > 0
     if used.sum() < 3:
         raise ValueError(f"only {int(used.sum())} octave-fraction bands of {band!r} hold a PSD "
                          "estimate; use a longer Welch segment or a wider band")
-    centres = np.sqrt(edges[:-1] * edges[1:])[used]
-    means = sums[used] / counts[used]
-    return float(np.exp(np.mean(np.log(means) + waviness * np.log(centres / n0))))
+    return float(np.exp(np.mean(np.log(sums[used] / counts[used]))))
 
 
 def analyse_profile(z, dx, segment_m, band, waviness=2.0):
@@ -396,7 +398,7 @@ def required_length(wheelbase_m, lead_in_m, welch_segment_s, max_speed_kmh, n_se
     return wheelbase_m + lead_in_m + n_segments * welch_segment_s * max_speed_kmh / 3.6
 
 
-def check_length(x, required_m, source):
+def check_length(x, required_m, source, field="x_m"):
     """Refuse a road shorter than ``required_m``.
 
     Parameters
@@ -407,6 +409,8 @@ def check_length(x, required_m, source):
         From :func:`required_length` [m].
     source : str
         File (or config key) named in the error.
+    field : str
+        Column (or config field) named in the error.
 
     Raises
     ------
@@ -417,7 +421,7 @@ def check_length(x, required_m, source):
 
     length = float(x[-1] - x[0])
     if length < required_m:
-        raise InputError(source, "x_m",
+        raise InputError(source, field,
                          f"road is {length:g} m long, too short: needs at least "
                          f"{required_m:.1f} m (wheelbase + lead-in + 2 Welch segments of the "
                          "response analysis at the road's highest speed)")
@@ -456,11 +460,11 @@ def road_from_config(block, name, wheelbase_m, lead_in_m, welch_segment_s,
     from runflat.io import read_road
 
     if "file" in block:
-        source = str(block["file"])
+        source, field = str(block["file"]), "x_m"
         x, z = read_road(source)
     elif "iso8608" in block:
         iso = block["iso8608"]
-        source = f"config roads.{name}.iso8608"
+        source, field = f"config roads.{name}.iso8608", "length_m"
         gd = float(iso["gd_n0_m3"]) if "gd_n0_m3" in iso else class_gd_n0(iso["class"])
         x, z = random_profile(gd, float(iso["length_m"]), float(iso["spacing_m"]),
                               int(iso["seed"]), waviness=float(iso.get("waviness", 2.0)),
@@ -470,5 +474,5 @@ def road_from_config(block, name, wheelbase_m, lead_in_m, welch_segment_s,
     z = scale_profile(z, float(block.get("scale", 1.0)))
     speeds = block.get("speeds_kmh") or [0.0]
     check_length(x, required_length(wheelbase_m, lead_in_m, welch_segment_s, max(speeds)),
-                 source)
+                 source, field)
     return x, z

@@ -1,1 +1,158 @@
-# rules of the analyse stage (to be written)
+# Stage 4: responses, comfort and the study's result tables (MODEL.md sections 7 and 8).
+#   analyse_runs      all runs -> metrics (RMS, comfort index, lift-off) and body PSDs
+#   result_tables     Appendix-5 tables per sprung mass and the summary table (CSV + Markdown)
+#   psd_figures       one PSD page per tyre and sprung mass
+#   total_stiffness   series stiffness of suspension and tyre over the load range (CSV + figure)
+#   wk_figure         the ISO 2631-1 W_k weighting
+#   make_report       results/REPORT.md, generated from the numbers
+ANALYSIS = config["analysis"]
+RESULT_GRID = dict(
+    tyres=TYRES,
+    roads=ROADS,
+    speeds_kmh={r: [float(v) for v in config["roads"][r]["speeds_kmh"]] for r in ROADS},
+    masses=[float(m) for m in MASSES],
+    run_flat={t: bool(config["tyres"][t]["run_flat"]) for t in TYRES},
+)
+MASS_LABELS = [fmt_num(m) for m in MASSES]
+APPENDIX5 = expand("results/tables/appendix5_{mass}kg.{ext}", mass=MASS_LABELS, ext=["csv", "md"])
+PSD_PAGES = [(t, m) for m in MASS_LABELS for t in TYRES]
+
+
+rule analyse_runs:
+    """Metrics and PSDs of all runs in one job (the run files may be temporary)."""
+    input:
+        runs=run_files("runs"),
+    output:
+        metrics="results/metrics.parquet",
+        metrics_csv="results/metrics.csv",
+        psd="results/psd.parquet",
+    params:
+        **RESULT_GRID,
+        grid=GRID.to_dict("records"),
+        welch_segment_s=ANALYSIS["welch_segment_s"],
+        comfort_band_Hz=ANALYSIS["comfort_band_Hz"],
+        psd_band_Hz=ANALYSIS["psd_plot_band_Hz"],
+        liftoff_warning_fraction=ANALYSIS["liftoff_warning_fraction"],
+    log:
+        "results/logs/analyse_runs/all.log",
+    benchmark:
+        "results/benchmarks/analyse_runs/all.tsv"
+    script:
+        "../../scripts/analyse_runs.py"
+
+
+rule result_tables:
+    """Appendix-5 tables (four per sprung mass) and the summary table (the report's Table 4.4)."""
+    input:
+        metrics="results/metrics.parquet",
+    output:
+        appendix_csv=expand("results/tables/appendix5_{mass}kg.csv", mass=MASS_LABELS),
+        appendix_md=expand("results/tables/appendix5_{mass}kg.md", mass=MASS_LABELS),
+        summary_csv="results/tables/summary.csv",
+        summary_md="results/tables/summary.md",
+    params:
+        **RESULT_GRID,
+    log:
+        "results/logs/result_tables/all.log",
+    benchmark:
+        "results/benchmarks/result_tables/all.tsv"
+    script:
+        "../../scripts/make_tables.py"
+
+
+rule psd_figures:
+    """Body-acceleration PSD pages: per tyre and sprung mass, a panel per (road, speed)."""
+    input:
+        psd="results/psd.parquet",
+    output:
+        [f"results/figures/psd/{t}_{m}kg.png" for t, m in PSD_PAGES],
+    params:
+        **RESULT_GRID,
+        pages=PSD_PAGES,
+        psd_band_Hz=ANALYSIS["psd_plot_band_Hz"],
+    log:
+        "results/logs/psd_figures/all.log",
+    benchmark:
+        "results/benchmarks/psd_figures/all.tsv"
+    script:
+        "../../scripts/plot_psd_pages.py"
+
+
+rule total_stiffness:
+    """Total stiffness of suspension and tyre in series, RFT vs conventional (MODEL.md 7)."""
+    input:
+        tyres=expand("results/tyres/{tyre}.json", tyre=TYRES),
+    output:
+        table="results/tables/total_stiffness.csv",
+        figure="results/figures/total_stiffness.png",
+    params:
+        suspension_N_per_m={
+            "front": config["vehicle"]["suspension_stiffness_front_N_per_m"],
+            "rear": config["vehicle"]["suspension_stiffness_rear_N_per_m"],
+        },
+        load_range_N=ANALYSIS["total_stiffness_load_N"],
+        n_points=81,
+    log:
+        "results/logs/total_stiffness/all.log",
+    benchmark:
+        "results/benchmarks/total_stiffness/all.tsv"
+    script:
+        "../../scripts/total_stiffness.py"
+
+
+rule wk_figure:
+    """The ISO 2631-1 W_k weighting curve, with the comfort band."""
+    output:
+        "results/figures/wk_weighting.png",
+    params:
+        comfort_band_Hz=ANALYSIS["comfort_band_Hz"],
+        range_Hz=[0.1, 400.0],
+    log:
+        "results/logs/wk_figure/all.log",
+    benchmark:
+        "results/benchmarks/wk_figure/all.tsv"
+    script:
+        "../../scripts/plot_wk.py"
+
+
+rule make_report:
+    """results/REPORT.md: findings (comfort, suspension load, loaded vs unloaded, lift-off)."""
+    input:
+        metrics="results/metrics.parquet",
+        stiffness="results/tables/total_stiffness.csv",
+        tables=APPENDIX5 + ["results/tables/summary.md"],
+    output:
+        "results/REPORT.md",
+    params:
+        **RESULT_GRID,
+        liftoff_warning_fraction=ANALYSIS["liftoff_warning_fraction"],
+        tyre_names={t: config["tyres"][t]["name"] for t in TYRES},
+        files={
+            **{f"Appendix 5, {m} kg": f"tables/appendix5_{m}kg.md" for m in MASS_LABELS},
+            "Summary table": "tables/summary.md",
+            "Metrics of every run": "metrics.csv",
+            "Total stiffness": "figures/total_stiffness.png",
+            "W_k weighting": "figures/wk_weighting.png",
+            **{f"PSD {t}, {m} kg": f"figures/psd/{t}_{m}kg.png" for t, m in PSD_PAGES},
+        },
+    log:
+        "results/logs/make_report/all.log",
+    benchmark:
+        "results/benchmarks/make_report/all.tsv"
+    script:
+        "../../scripts/make_report.py"
+
+
+FINAL += [
+    "results/metrics.parquet",
+    "results/metrics.csv",
+    "results/psd.parquet",
+    "results/tables/summary.csv",
+    "results/tables/summary.md",
+    "results/tables/total_stiffness.csv",
+    "results/figures/total_stiffness.png",
+    "results/figures/wk_weighting.png",
+    "results/REPORT.md",
+]
+FINAL += APPENDIX5
+FINAL += [f"results/figures/psd/{t}_{m}kg.png" for t, m in PSD_PAGES]

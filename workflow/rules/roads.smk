@@ -1,1 +1,97 @@
-# rules of the roads stage (to be written)
+# Stage 2: roads (MODEL.md section 6) and the effective road input per tyre (section 3).
+#   prepare_road    one road profile: measured file (scaled) or ISO 8608 random profile
+#   analyse_roads   ISO 8608 PSD, G_d(n0) and class of every grid road + figures
+#   basic_curve     the basic curve of one tyre's cam over one road
+#   plot_basic_curves  road and all tyres' basic curves over a short stretch
+BASIC_CURVE_FIGURE_ROAD = ROADS[-1]   # the last grid road (road 4, the roughest, in the shipped study)
+
+
+rule prepare_road:
+    """Road profile x_m, z_m: the file's positions and scaled heights, or a generated ISO profile."""
+    input:
+        # the measured file, if the road is one (a generated road has no input)
+        lambda w: [config["roads"][w.road]["file"]] if "file" in config["roads"][w.road] else [],
+    output:
+        "results/roads/road{road}.parquet",
+    params:
+        road=road_cfg,
+        wheelbase_m=config["vehicle"]["cog_to_front_axle_m"] + config["vehicle"]["cog_to_rear_axle_m"],
+        lead_in_m=config["simulation"]["lead_in_m"],
+        welch_segment_s=config["analysis"]["welch_segment_s"],
+        # harmonics of generated roads: from the ISO band's lower limit up to Nyquist
+        generation_band=[config["road_analysis"]["band_cycles_per_m"][0], None],
+    log:
+        "results/logs/prepare_road/{road}.log",
+    benchmark:
+        "results/benchmarks/prepare_road/{road}.tsv"
+    script:
+        "../../scripts/prepare_road.py"
+
+
+rule analyse_roads:
+    """ISO 8608 analysis of all grid roads: roads.csv, the PSDs and two figures."""
+    input:
+        roads=expand("results/roads/road{road}.parquet", road=ROADS),
+    output:
+        table="results/roads/roads.csv",
+        psd="results/roads/psd.parquet",
+        profile=f"results/figures/roads/road{ROADS[0]}_profile.png",
+        psd_figure="results/figures/roads/road_psd.png",
+    params:
+        roads=ROADS,
+        scales={r: config["roads"][r].get("scale", 1.0) for r in ROADS},
+        band=config["road_analysis"]["band_cycles_per_m"],
+        waviness=config["road_analysis"]["waviness"],
+        welch_segment_m=config["road_analysis"]["welch_segment_m"],
+        zoom_m=10.0,
+    log:
+        "results/logs/analyse_roads/all.log",
+    benchmark:
+        "results/benchmarks/analyse_roads/all.tsv"
+    script:
+        "../../scripts/analyse_roads.py"
+
+
+rule basic_curve:
+    """Basic curve x_m, basic_m of the tyre's cam moved over the road (grey-scale dilation)."""
+    input:
+        tyre="results/tyres/{tyre}.json",
+        road="results/roads/road{road}.parquet",
+    output:
+        "results/basic_curves/{tyre}_road{road}.parquet",
+    log:
+        "results/logs/basic_curve/{tyre}_road{road}.log",
+    benchmark:
+        "results/benchmarks/basic_curve/{tyre}_road{road}.tsv"
+    script:
+        "../../scripts/basic_curve.py"
+
+
+rule plot_basic_curves:
+    """Road and all grid tyres' basic curves over 10 m around the largest enveloping effect."""
+    input:
+        road=f"results/roads/road{BASIC_CURVE_FIGURE_ROAD}.parquet",
+        curves=expand("results/basic_curves/{tyre}_road{road}.parquet", tyre=TYRES,
+                      road=BASIC_CURVE_FIGURE_ROAD),
+    output:
+        "results/figures/roads/basic_curves.png",
+    params:
+        road=BASIC_CURVE_FIGURE_ROAD,
+        tyres=TYRES,
+        window_m=10.0,
+    log:
+        "results/logs/plot_basic_curves/all.log",
+    benchmark:
+        "results/benchmarks/plot_basic_curves/all.tsv"
+    script:
+        "../../scripts/plot_basic_curves.py"
+
+
+FINAL += [
+    "results/roads/roads.csv",
+    "results/roads/psd.parquet",
+    f"results/figures/roads/road{ROADS[0]}_profile.png",
+    "results/figures/roads/road_psd.png",
+    "results/figures/roads/basic_curves.png",
+]
+FINAL += expand("results/basic_curves/{tyre}_road{road}.parquet", tyre=TYRES, road=ROADS)

@@ -1,0 +1,31 @@
+"""Reduce all simulation runs to metrics (RMS, comfort index, lift-off) and body PSDs.
+
+One job consumes every run file (they may be temporary), writing
+``metrics.parquet`` (full precision), ``metrics.csv`` (canonical: fixed
+columns, sorted rows, fixed rounding) and ``psd.parquet``.
+"""
+from _helpers import setup
+
+log = setup(snakemake)
+
+from runflat import io  # noqa: E402
+from runflat.comfort import analyse_runs  # noqa: E402
+from runflat.tables import conditions_from_roads, metrics_csv  # noqa: E402
+
+p = snakemake.params
+metrics, psd = analyse_runs(
+    list(snakemake.input.runs), run_flat=dict(p.run_flat), segment_s=float(p.welch_segment_s),
+    comfort_band_Hz=tuple(p.comfort_band_Hz), psd_max_Hz=float(p.psd_band_Hz[1]),
+    liftoff_warning_fraction=float(p.liftoff_warning_fraction), expected=list(p.grid),
+)
+for r in metrics[metrics["liftoff_warning"]].itertuples():
+    log.warning("heavy lift-off: tyre %s, road %s, %g km/h, %g kg: front %.2f %%, rear %.2f %% "
+                "of the time (limit %.2f %%)", r.tyre, r.road, r.speed_kmh, r.sprung_mass_kg,
+                100 * r.liftoff_fraction_front, 100 * r.liftoff_fraction_rear,
+                100 * p.liftoff_warning_fraction)
+conditions = conditions_from_roads(p.roads, p.speeds_kmh)
+io.write_parquet(metrics, snakemake.output.metrics)
+io.write_csv(metrics_csv(metrics, p.tyres, conditions, p.masses), snakemake.output.metrics_csv)
+io.write_parquet(psd, snakemake.output.psd)
+log.info("%d runs analysed; %d PSD rows (0-%g Hz); %d lift-off warnings", len(metrics), len(psd),
+         p.psd_band_Hz[1], int(metrics["liftoff_warning"].sum()))

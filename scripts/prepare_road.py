@@ -1,0 +1,20 @@
+"""Build one road profile (measured file or ISO 8608 random profile), scaled and length-checked."""
+from _helpers import setup
+
+log = setup(snakemake)
+
+import pandas as pd  # noqa: E402
+
+from runflat import io, road  # noqa: E402
+
+p = snakemake.params
+x, z = road.road_from_config(
+    p.road, snakemake.wildcards.road,
+    wheelbase_m=p.wheelbase_m,
+    lead_in_m=p.lead_in_m, welch_segment_s=p.welch_segment_s,
+    generation_band=tuple(p.generation_band),
+)
+log.info("road %s: %d points, %g m, spacing %g m, z from %.4g to %.4g m",
+         snakemake.wildcards.road, x.size, x[-1] - x[0], x[1] - x[0], z.min(), z.max())
+io.write_parquet(pd.DataFrame({"x_m": x.astype("float64"), "z_m": z.astype("float64")}),
+                 snakemake.output[0])

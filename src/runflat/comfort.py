@@ -1,0 +1,558 @@
+"""Responses and comfort: PSDs, ISO 2631-1 ``W_k``, comfort index, RMS, lift-off (MODEL.md section 7).
+
+The analysis of one simulation reduces its time series to
+
+* Welch power spectral densities of the three body accelerations
+  (:func:`welch_psd`);
+* the **comfort index** of ISO 2631-1:1997, the frequency-weighted RMS of the
+  vertical c.o.g. acceleration, ``a_w = sqrt( int W_k(f)^2 S_a(f) df )`` over
+  0.5--80 Hz (:func:`comfort_index`), with ``W_k`` built from the transfer
+  functions of the standard's Annex A (:func:`wk_weighting`);
+* RMS values of the other responses (:func:`rms`), the fraction of time a
+  tyre has left the road (:func:`liftoff_fraction`);
+
+and :func:`total_stiffness` gives the series stiffness of suspension and tyre
+(MODEL.md section 7, last item). :func:`read_run` and :func:`analyse_runs`
+apply all of it to the run files the simulation stage writes.
+
+Conventions
+-----------
+PSDs are one-sided densities [unit^2/Hz] with the record (or segment) mean
+removed, so that ``sum(S) * df`` is a mean square. Two estimators are used:
+
+* :func:`welch_psd` (``scipy.signal.welch``, Hann window, 50 % overlap): the
+  smooth spectra stored in ``psd.parquet`` and plotted;
+* :func:`periodogram_psd` (one boxcar segment = the whole record): the PSD
+  the **comfort index** is integrated from. ``sum(W_k^2 P) df`` over the
+  whole-record periodogram is exactly the mean square of the W_k-filtered
+  record, i.e. the time-domain definition of ISO 2631-1 (its Eq. 1), and it is
+  consistent with the time-domain RMS values of the same run. The Welch
+  estimate weights the middle of a record more than its ends (Hann window,
+  dropped remainder): on a 33 s run (road 1 at 120 km/h) its integral differs
+  from the record's mean square by about 2 %, on records of 80 s and more by
+  well under 1 %.
+
+A band integral (:func:`band_integral`) gives each frequency bin the power
+``S_k df`` spread evenly over the bin ``[f_k - df/2, f_k + df/2]`` (clipped to
+the ends of the frequency axis) and counts the part of it inside the band;
+over the whole axis it is exactly the Parseval sum.
+"""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+
+__all__ = [
+    "WK_PARAMETERS",
+    "RUN_COLUMNS",
+    "PSD_LOCATIONS",
+    "METRIC_COLUMNS",
+    "weighting_transfer",
+    "wk_weighting",
+    "welch_psd",
+    "periodogram_psd",
+    "band_integral",
+    "rms_from_psd",
+    "comfort_index",
+    "rms",
+    "liftoff_fraction",
+    "total_stiffness",
+    "run_metrics",
+    "read_run",
+    "analyse_runs",
+]
+
+#: ISO 2631-1:1997 Annex A (Table A.2) parameters of the weighting ``W_k``
+#: (vertical, seated, health/comfort): band limits f1, f2 [Hz] (2nd-order
+#: Butterworth, Q = 1/sqrt 2), acceleration--velocity transition f3, f4 [Hz], Q4,
+#: upward step f5, f6 [Hz], Q5, Q6, and gain K.
+WK_PARAMETERS = dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, Q4=0.63,
+                     f5=2.37, Q5=0.91, f6=3.35, Q6=0.91, K=1.0)
+
+#: Columns every run file must hold (MODEL.md section 7; written by the simulate stage).
+RUN_COLUMNS = (
+    "t_s", "x_front_m", "acc_cog", "acc_front_axle", "acc_rear_axle",
+    "acc_unsprung_front", "acc_unsprung_rear", "Fz_front_N", "Fz_rear_N",
+    "dyn_load_front_N", "dyn_load_rear_N", "w_front_m", "w_rear_m",
+    "liftoff_front", "liftoff_rear",
+)
+
+#: Body-acceleration PSD locations: name in ``psd.parquet`` -> run-file column.
+PSD_LOCATIONS = {"cog": "acc_cog", "front_axle": "acc_front_axle", "rear_axle": "acc_rear_axle"}
+
+#: Columns of the metrics frame, in order (accelerations [m/s^2], loads [N], fractions [-]).
+METRIC_COLUMNS = (
+    "tyre", "run_flat", "road", "speed_kmh", "sprung_mass_kg",
+    "rms_acc_cog", "comfort_index", "rms_acc_front_axle", "rms_acc_rear_axle",
+    "rms_dyn_load_front_N", "rms_dyn_load_rear_N",
+    "rms_acc_unsprung_front", "rms_acc_unsprung_rear",
+    "liftoff_fraction_front", "liftoff_fraction_rear", "liftoff_warning",
+)
+
+
+# --------------------------------------------------------------------------- #
+# ISO 2631-1 frequency weighting
+# --------------------------------------------------------------------------- #
+def weighting_transfer(f_Hz, f1, f2, f3, f4, Q4, f5, Q5, f6, Q6, K=1.0):
+    """Complex frequency weighting of ISO 2631-1:1997 Annex A, ``H(j 2 pi f)``.
+
+    The product of (A.1) a 2nd-order Butterworth high-pass at ``f1`` and (A.2)
+    low-pass at ``f2`` (band limiting, ``Q = 1/sqrt 2``), (A.3) the
+    acceleration--velocity transition
+    ``(1 + p/w3) / (1 + p/(Q4 w4) + (p/w4)^2)`` and (A.4) the upward step
+    ``(1 + p/(Q5 w5) + (p/w5)^2) / (1 + p/(Q6 w6) + (p/w6)^2) * (w5/w6)^2``,
+    times the gain ``K``; ``p = j 2 pi f``, ``w_i = 2 pi f_i``.
+
+    Parameters
+    ----------
+    f_Hz : array_like
+        Frequency [Hz], non-negative.
+    f1, f2 : float
+        High-pass and low-pass corner frequencies [Hz].
+    f3, f4 : float
+        Acceleration--velocity transition frequencies [Hz].
+    Q4 : float
+        Quality factor of the transition [-].
+    f5, f6 : float
+        Upward-step frequencies [Hz].
+    Q5, Q6 : float
+        Quality factors of the upward step [-].
+    K : float
+        Gain [-].
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex transfer function [-]; 0 at ``f = 0`` (the high-pass).
+    """
+    f = np.asarray(f_Hz, dtype=float)
+    if np.any(f < 0):
+        raise ValueError("frequency must be non-negative")
+    w1, w2, w3, w4, w5, w6 = (2.0 * np.pi * v for v in (f1, f2, f3, f4, f5, f6))
+    q = 1.0 / np.sqrt(2.0)
+    fz = np.where(f > 0, f, 1.0)             # avoid 0/0; result set to 0 below
+    p = 2j * np.pi * fz
+    h_high = 1.0 / (1.0 + w1 / (q * p) + (w1 / p) ** 2)
+    h_low = 1.0 / (1.0 + p / (q * w2) + (p / w2) ** 2)
+    h_trans = (1.0 + p / w3) / (1.0 + p / (Q4 * w4) + (p / w4) ** 2)
+    h_step = ((1.0 + p / (Q5 * w5) + (p / w5) ** 2)
+              / (1.0 + p / (Q6 * w6) + (p / w6) ** 2) * (w5 / w6) ** 2)
+    return np.where(f > 0, K * h_high * h_low * h_trans * h_step, 0.0)
+
+
+def wk_weighting(f_Hz):
+    """ISO 2631-1:1997 weighting ``|W_k(f)|`` (vertical, MODEL.md section 7).
+
+    Parameters
+    ----------
+    f_Hz : array_like
+        Frequency [Hz].
+
+    Returns
+    -------
+    numpy.ndarray
+        Weighting factor [-] (about 0.48 at 1 Hz, 1.05 at 6.3 Hz, 0.13 at 80 Hz).
+
+    Notes
+    -----
+    Evaluated from the Annex A transfer functions with :data:`WK_PARAMETERS`.
+    The standard's Table 3 lists the same function at the *nominal*
+    one-third-octave frequencies (1.25, 3.15, 6.3, ... Hz), not at the exact
+    ``10^(x/10)`` Hz; the tests compare at the nominal ones.
+    """
+    return np.abs(weighting_transfer(f_Hz, **WK_PARAMETERS))
+
+
+# --------------------------------------------------------------------------- #
+# spectra and integrals
+# --------------------------------------------------------------------------- #
+def welch_psd(x, sample_rate_Hz, segment_s):
+    """One-sided Welch PSD (Hann window, 50 % overlap, segment mean removed).
+
+    Parameters
+    ----------
+    x : array_like
+        Signal sampled at ``sample_rate_Hz``, e.g. an acceleration [m/s^2].
+    sample_rate_Hz : float
+        Sample rate [Hz].
+    segment_s : float
+        Segment length [s]; the frequency resolution is ``1/segment_s`` [Hz].
+
+    Returns
+    -------
+    f_Hz : numpy.ndarray
+        Frequencies 0, df, ..., sample_rate_Hz/2 [Hz].
+    psd : numpy.ndarray
+        Power spectral density [unit^2/Hz].
+
+    Raises
+    ------
+    ValueError
+        If the signal is shorter than one segment or not finite.
+    """
+    from scipy.signal import welch
+
+    x = np.asarray(x, dtype=float)
+    nperseg = int(round(segment_s * sample_rate_Hz))
+    if nperseg < 8:
+        raise ValueError(f"Welch segment of {segment_s:g} s at {sample_rate_Hz:g} Hz "
+                         f"has only {nperseg} samples")
+    if x.size < nperseg:
+        raise ValueError(f"signal of {x.size / sample_rate_Hz:g} s is shorter than the "
+                         f"Welch segment of {segment_s:g} s (analysis.welch_segment_s)")
+    if not np.all(np.isfinite(x)):
+        raise ValueError("signal holds non-finite values")
+    return welch(x, fs=sample_rate_Hz, window="hann", nperseg=nperseg,
+                 noverlap=nperseg // 2, detrend="constant", scaling="density")
+
+
+def periodogram_psd(x, sample_rate_Hz):
+    """One-sided periodogram of the whole record (boxcar window, mean removed).
+
+    Parameters
+    ----------
+    x : array_like
+        Signal [unit] sampled at ``sample_rate_Hz``.
+    sample_rate_Hz : float
+        Sample rate [Hz].
+
+    Returns
+    -------
+    f_Hz : numpy.ndarray
+        Frequencies 0, 1/T, 2/T, ... [Hz] (``T`` = record length).
+    psd : numpy.ndarray
+        Power spectral density [unit^2/Hz]; ``sum(psd) * df`` equals the mean
+        square of ``x - mean(x)`` to rounding.
+
+    Raises
+    ------
+    ValueError
+        If the signal has fewer than 16 samples or is not finite.
+    """
+    from scipy.signal import periodogram
+
+    x = np.asarray(x, dtype=float)
+    if x.size < 16:
+        raise ValueError(f"signal of {x.size} samples is too short for a spectrum")
+    if not np.all(np.isfinite(x)):
+        raise ValueError("signal holds non-finite values")
+    return periodogram(x, fs=sample_rate_Hz, window="boxcar", detrend="constant",
+                       scaling="density")
+
+
+def _bin_fractions(f_Hz, band_Hz):
+    """Fraction of each bin's power that lies inside ``band_Hz`` (see module notes)."""
+    f = np.asarray(f_Hz, dtype=float)
+    if f.size < 2:
+        raise ValueError("need at least two frequency bins")
+    df = f[1] - f[0]
+    lo_edge = np.maximum(f - df / 2.0, f[0])
+    hi_edge = np.minimum(f + df / 2.0, f[-1])
+    width = hi_edge - lo_edge
+    if band_Hz is None:
+        return np.ones_like(f), df
+    lo, hi = float(band_Hz[0]), float(band_Hz[1])
+    if not lo < hi:
+        raise ValueError(f"band {band_Hz} needs low < high")
+    inside = np.clip(np.minimum(hi_edge, hi) - np.maximum(lo_edge, lo), 0.0, None)
+    return inside / width, df
+
+
+def band_integral(f_Hz, psd, band_Hz=None, weight=None):
+    """``int weight(f)^2 S(f) df`` over a band, Parseval-consistent.
+
+    Parameters
+    ----------
+    f_Hz : array_like
+        Equally spaced frequencies starting at 0 [Hz] (as from :func:`welch_psd`).
+    psd : array_like
+        One-sided PSD [unit^2/Hz].
+    band_Hz : (float, float) or None
+        Integration band [Hz]; ``None`` integrates the whole axis.
+    weight : array_like or None
+        Weighting factor at ``f_Hz`` [-] (e.g. :func:`wk_weighting`); 1 if None.
+
+    Returns
+    -------
+    float
+        The (weighted) mean square in the band [unit^2].
+    """
+    frac, df = _bin_fractions(f_Hz, band_Hz)
+    s = np.asarray(psd, dtype=float)
+    if weight is not None:
+        s = s * np.asarray(weight, dtype=float) ** 2
+    return float(np.sum(s * frac) * df)
+
+
+def rms_from_psd(f_Hz, psd, band_Hz=None):
+    """RMS [unit] of the signal content in a band, ``sqrt(int S df)``."""
+    return float(np.sqrt(band_integral(f_Hz, psd, band_Hz)))
+
+
+def comfort_index(f_Hz, psd_acc, band_Hz=(0.5, 80.0)):
+    """ISO 2631-1 comfort index ``a_w = sqrt( int W_k(f)^2 S_a(f) df )`` (MODEL.md section 7).
+
+    Parameters
+    ----------
+    f_Hz : array_like
+        Frequencies [Hz] (equally spaced from 0).
+    psd_acc : array_like
+        One-sided PSD of the vertical acceleration [(m/s^2)^2/Hz].
+    band_Hz : (float, float)
+        Frequency band of the weighting [Hz] (the standard's 0.5--80 Hz).
+
+    Returns
+    -------
+    float
+        Frequency-weighted RMS acceleration [m/s^2].
+    """
+    return float(np.sqrt(band_integral(f_Hz, psd_acc, band_Hz, weight=wk_weighting(f_Hz))))
+
+
+def rms(x):
+    """Root mean square ``sqrt(mean(x^2))`` [unit] of a time series (about zero, not the mean)."""
+    x = np.asarray(x, dtype=float)
+    if x.size == 0:
+        raise ValueError("empty signal")
+    return float(np.sqrt(np.mean(x * x)))
+
+
+def liftoff_fraction(flags):
+    """Fraction of samples [-] in which the tyre has left the road (``flags`` true)."""
+    flags = np.asarray(flags, dtype=bool)
+    if flags.size == 0:
+        raise ValueError("empty signal")
+    return float(np.count_nonzero(flags) / flags.size)
+
+
+def total_stiffness(load_N, k1, k2, k_s):
+    """Total vertical stiffness of suspension and tyre in series (MODEL.md section 7).
+
+    ``k_tot = k_s k_t / (k_s + k_t)`` with the tyre's tangent stiffness
+    ``k_t = dF_z/dd_z = sqrt(k1^2 + 4 k2 F_z)`` at the tyre load ``F_z``.
+
+    Parameters
+    ----------
+    load_N : array_like
+        Tyre load [N], non-negative.
+    k1 : float
+        Linear tyre stiffness coefficient [N/m].
+    k2 : float
+        Quadratic tyre stiffness coefficient [N/m^2].
+    k_s : float
+        Suspension stiffness [N/m].
+
+    Returns
+    -------
+    numpy.ndarray
+        Total stiffness [N/m].
+    """
+    from runflat.stiffness import series_stiffness, tangent_stiffness_at_load
+
+    load = np.asarray(load_N, dtype=float)
+    if np.any(load < 0):
+        raise ValueError("load must be non-negative")
+    return series_stiffness(k_s, tangent_stiffness_at_load(load, k1, k2))
+
+
+# --------------------------------------------------------------------------- #
+# one run, many runs
+# --------------------------------------------------------------------------- #
+def run_metrics(series, sample_rate_Hz, segment_s, comfort_band_Hz=(0.5, 80.0)):
+    """Metrics and body-acceleration PSDs of one simulation.
+
+    RMS values and lift-off fractions come from the time series; the comfort
+    index is integrated from the whole-record periodogram of ``acc_cog``
+    (see the module notes); the returned PSDs are Welch estimates.
+
+    Parameters
+    ----------
+    series : mapping of str to array_like
+        The run's time series by column name (:data:`RUN_COLUMNS`, at least the
+        accelerations [m/s^2], dynamic loads [N] and lift-off flags).
+    sample_rate_Hz : float
+        Sample rate [Hz].
+    segment_s : float
+        Welch segment length [s].
+    comfort_band_Hz : (float, float)
+        Band of the comfort index [Hz].
+
+    Returns
+    -------
+    metrics : dict
+        ``rms_acc_cog``, ``comfort_index``, ``rms_acc_front_axle``,
+        ``rms_acc_rear_axle`` [m/s^2], ``rms_dyn_load_front_N``,
+        ``rms_dyn_load_rear_N`` [N], ``rms_acc_unsprung_front``,
+        ``rms_acc_unsprung_rear`` [m/s^2], ``liftoff_fraction_front``,
+        ``liftoff_fraction_rear`` [-].
+    psd : dict
+        ``"f_Hz"`` and one PSD [(m/s^2)^2/Hz] per :data:`PSD_LOCATIONS` key.
+    """
+    psd = {}
+    for loc, col in PSD_LOCATIONS.items():
+        f, s = welch_psd(series[col], sample_rate_Hz, segment_s)
+        psd[loc] = s
+    psd["f_Hz"] = f
+    m = {
+        "rms_acc_cog": rms(series["acc_cog"]),
+        "comfort_index": comfort_index(*periodogram_psd(series["acc_cog"], sample_rate_Hz),
+                                       band_Hz=comfort_band_Hz),
+        "rms_acc_front_axle": rms(series["acc_front_axle"]),
+        "rms_acc_rear_axle": rms(series["acc_rear_axle"]),
+        "rms_dyn_load_front_N": rms(series["dyn_load_front_N"]),
+        "rms_dyn_load_rear_N": rms(series["dyn_load_rear_N"]),
+        "rms_acc_unsprung_front": rms(series["acc_unsprung_front"]),
+        "rms_acc_unsprung_rear": rms(series["acc_unsprung_rear"]),
+        "liftoff_fraction_front": liftoff_fraction(series["liftoff_front"]),
+        "liftoff_fraction_rear": liftoff_fraction(series["liftoff_rear"]),
+    }
+    return m, psd
+
+
+def read_run(path):
+    """Read one run file written by the simulation stage.
+
+    Parameters
+    ----------
+    path : str or Path
+        Parquet file with the :data:`RUN_COLUMNS` and key-value metadata
+        ``runflat`` (JSON with at least ``tyre``, ``road``, ``speed_kmh``,
+        ``sprung_mass_kg``; ``sample_rate_Hz`` if present).
+
+    Returns
+    -------
+    series : dict of numpy.ndarray
+        The columns (float64; lift-off flags bool).
+    meta : dict
+        The metadata, with ``sample_rate_Hz`` [Hz] checked against ``t_s``
+        (or derived from it when absent).
+
+    Raises
+    ------
+    InputError
+        Missing file, column or metadata, non-finite values, too few samples,
+        or a sample rate that disagrees with ``t_s``.
+    """
+    import pyarrow.parquet as pq
+
+    from runflat.io import InputError
+
+    try:
+        table = pq.read_table(path)
+    except FileNotFoundError:
+        raise InputError(path, None, "file not found") from None
+    except Exception as exc:  # noqa: BLE001 -- any pyarrow failure is bad input
+        raise InputError(path, None, f"cannot be read as Parquet ({exc})") from None
+    raw = (table.schema.metadata or {}).get(b"runflat")
+    if raw is None:
+        raise InputError(path, "runflat", "Parquet key-value metadata 'runflat' missing")
+    try:
+        meta = json.loads(raw)
+    except ValueError as exc:
+        raise InputError(path, "runflat", f"metadata is not JSON ({exc})") from None
+    for key in ("tyre", "road", "speed_kmh", "sprung_mass_kg"):
+        if key not in meta:
+            raise InputError(path, "runflat", f"metadata lacks '{key}'")
+    names = set(table.column_names)
+    series = {}
+    for col in RUN_COLUMNS:
+        if col not in names:
+            raise InputError(path, col, f"required column missing (have {sorted(names)})")
+        arr = table.column(col).to_numpy()
+        if col.startswith("liftoff_"):
+            series[col] = arr.astype(bool)
+        else:
+            arr = arr.astype(float)
+            if not np.all(np.isfinite(arr)):
+                i = int(np.flatnonzero(~np.isfinite(arr))[0])
+                raise InputError(path, col, f"non-finite value in row {i + 1}")
+            series[col] = arr
+    t = series["t_s"]
+    if t.size < 16:
+        raise InputError(path, "t_s", f"only {t.size} samples")
+    fs_t = (t.size - 1) / (t[-1] - t[0]) if t[-1] > t[0] else np.nan
+    if not np.isfinite(fs_t) or fs_t <= 0:
+        raise InputError(path, "t_s", "time does not increase")
+    fs = float(meta.get("sample_rate_Hz", fs_t))
+    if abs(fs_t - fs) > 0.01 * fs:
+        raise InputError(path, "t_s", f"sample rate {fs_t:.6g} Hz from t_s disagrees with "
+                                      f"metadata sample_rate_Hz = {fs:g}")
+    meta = dict(meta, sample_rate_Hz=fs)
+    return series, meta
+
+
+def analyse_runs(paths, run_flat, segment_s, comfort_band_Hz=(0.5, 80.0),
+                 psd_max_Hz=100.0, liftoff_warning_fraction=0.05, expected=None):
+    """Metrics and PSD frames of a set of run files (the ``analyse_runs`` rule).
+
+    Parameters
+    ----------
+    paths : sequence of str or Path
+        Run files (see :func:`read_run`), in the order the frames should keep.
+    run_flat : mapping of str to bool
+        Whether each tyre code is a run-flat tyre.
+    segment_s : float
+        Welch segment length [s].
+    comfort_band_Hz : (float, float)
+        Band of the comfort index [Hz].
+    psd_max_Hz : float
+        Highest frequency kept in the PSD frame [Hz].
+    liftoff_warning_fraction : float
+        A run whose front or rear lift-off fraction exceeds this [-] gets
+        ``liftoff_warning = True``.
+    expected : sequence of mapping or None
+        Per path, the grid point it must hold: ``tyre``, ``road``, ``speed``
+        [km/h], ``mass`` [kg]; checked against the file's metadata.
+
+    Returns
+    -------
+    metrics : pandas.DataFrame
+        One row per run, columns :data:`METRIC_COLUMNS`.
+    psd : pandas.DataFrame
+        ``tyre, road, speed_kmh, sprung_mass_kg, location, f_Hz,
+        psd_m2s4_per_Hz`` for ``0 <= f <= psd_max_Hz``.
+    """
+    import pandas as pd
+
+    from runflat.io import InputError
+
+    if expected is not None and len(expected) != len(paths):
+        raise ValueError(f"{len(paths)} run files but {len(expected)} expected grid points")
+    rows, blocks = [], []
+    for i, path in enumerate(paths):
+        series, meta = read_run(path)
+        tyre, road = str(meta["tyre"]), str(meta["road"])
+        speed, mass = float(meta["speed_kmh"]), float(meta["sprung_mass_kg"])
+        if expected is not None:
+            e = expected[i]
+            got = (tyre, road, speed, mass)
+            want = (str(e["tyre"]), str(e["road"]), float(e["speed"]), float(e["mass"]))
+            if got != want:
+                raise InputError(path, "runflat",
+                                 f"metadata says tyre/road/speed/mass = {got}, the file name "
+                                 f"says {want}")
+        if tyre not in run_flat:
+            raise InputError(path, "runflat", f"tyre '{tyre}' unknown (known: {sorted(run_flat)})")
+        m, psd = run_metrics(series, meta["sample_rate_Hz"], segment_s, comfort_band_Hz)
+        warn = max(m["liftoff_fraction_front"], m["liftoff_fraction_rear"]) > liftoff_warning_fraction
+        rows.append(dict(tyre=tyre, run_flat=bool(run_flat[tyre]), road=road, speed_kmh=speed,
+                         sprung_mass_kg=mass, **m, liftoff_warning=bool(warn)))
+        f = psd["f_Hz"]
+        keep = f <= psd_max_Hz * (1 + 1e-12)
+        for loc in PSD_LOCATIONS:
+            blocks.append(pd.DataFrame({
+                "tyre": tyre, "road": road, "speed_kmh": speed, "sprung_mass_kg": mass,
+                "location": loc, "f_Hz": f[keep], "psd_m2s4_per_Hz": psd[loc][keep],
+            }))
+    metrics = pd.DataFrame(rows, columns=list(METRIC_COLUMNS))
+    dup = metrics.duplicated(["tyre", "road", "speed_kmh", "sprung_mass_kg"])
+    if dup.any():
+        r = metrics[dup].iloc[0]
+        raise ValueError(f"two run files hold tyre={r.tyre}, road={r.road}, "
+                         f"speed_kmh={r.speed_kmh:g}, sprung_mass_kg={r.sprung_mass_kg:g}")
+    cols = ["tyre", "road", "speed_kmh", "sprung_mass_kg", "location", "f_Hz", "psd_m2s4_per_Hz"]
+    psd_frame = (pd.concat(blocks, ignore_index=True) if blocks
+                 else pd.DataFrame(columns=cols))
+    return metrics, psd_frame[cols]
