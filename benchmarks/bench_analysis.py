@@ -152,9 +152,9 @@ def bench_library(root, files):
     times["tables"] = time.perf_counter() - t
 
     t = time.perf_counter()
-    for (tyre, mass), g in psd.groupby(["tyre", "sprung_mass_kg"], sort=False):
-        figs.psd_page(g, conditions, ANALYSIS["psd_plot_band_Hz"], f"{tyre}, {mass:g} kg",
-                      out / f"figures/psd/{tyre}_{mass:g}kg.png")
+    figs.psd_pages([(g, f"{tyre}, {mass:g} kg", out / f"figures/psd/{tyre}_{mass:g}kg.png")
+                    for (tyre, mass), g in psd.groupby(["tyre", "sprung_mass_kg"], sort=False)],
+                   conditions, ANALYSIS["psd_plot_band_Hz"])
     times["PSD pages (8)"] = time.perf_counter() - t
 
     t = time.perf_counter()

@@ -24,7 +24,7 @@ INDEX = DATA / "footprint_images" / "index.csv"
 
 def synthetic_print(a, b, c, shape=(480, 480), centre=None, grooves=(-0.55, 0.0, 0.55),
                     groove_px=12.0, sipe_period=45.0, sipe_px=5.0, dropouts=6, salt=0.08,
-                    specks=400, noise=8.0, seed=0, ss=4, paper=235.0, ink=30.0):
+                    specks=400, noise=8.0, seed=0, ss=2, paper=235.0, ink=30.0):
     """Grey 8-bit scan of a super-ellipse print |x/a|^c + |y/b|^c <= 1 [pixel]."""
     rng = np.random.default_rng(seed)
     H, W = shape
@@ -72,12 +72,15 @@ def test_otsu_separates_two_levels_and_splits_symmetric_modes():
     rng = np.random.default_rng(1)
     g = np.concatenate([rng.normal(60, 25, 200_000), rng.normal(180, 25, 200_000)])
     assert fp.otsu_threshold(g) == pytest.approx(120.0, abs=1.0)
-    # unequal modes: agrees with a brute-force search of the between-class variance
+    # unequal modes: the between-class variance is as high as a brute-force search finds
     g = np.concatenate([rng.normal(50, 15, 10_000), rng.normal(200, 20, 30_000)])
-    ts = np.linspace(60.0, 190.0, 261)
-    var = [(g <= t).mean() * (g > t).mean() * (g[g <= t].mean() - g[g > t].mean()) ** 2
-           for t in ts]
-    assert fp.otsu_threshold(g) == pytest.approx(ts[int(np.argmax(var))], abs=1.5)
+
+    def between(t):
+        return (g <= t).mean() * (g > t).mean() * (g[g <= t].mean() - g[g > t].mean()) ** 2
+
+    best = max(between(t) for t in np.linspace(60.0, 190.0, 261))
+    assert between(fp.otsu_threshold(g)) == pytest.approx(best, rel=1e-5)
+    assert between(60.0) < 0.9 * best          # and the criterion does discriminate
     assert math.isnan(fp.otsu_threshold(np.ones((5, 5))))
 
 
@@ -345,22 +348,12 @@ def _snakemake(tmp_path, *args):
 
 
 @pytest.mark.workflow
-def test_contact_length_rule_takes_images_or_table(tmp_path):
-    _workflow(tmp_path, image_tyres={"GE"})
-    run = _snakemake(tmp_path, "-n", "results/fits/contact/GE.json",
-                     "results/fits/contact/MP.json")
-    assert run.returncode == 0, run.stderr + run.stdout
-    out = run.stdout + run.stderr
-    assert "input: results/fits/footprints/GE.csv" in out
-    assert f"input: {ROOT / 'data' / 'footprint' / 'MP.csv'}" in out
-    jobs = out[out.index("Job stats"):]
-    assert "fit_footprints            1" in jobs and "fit_contact_length        2" in jobs
+def test_fit_footprints_rule_feeds_contact_length(tmp_path, shipped_fits):
+    """BT names images, MP a table: both paths of fit_contact_length, run for real."""
+    import json
 
-
-@pytest.mark.workflow
-def test_fit_footprints_rule(tmp_path, shipped_fits):
     _workflow(tmp_path, image_tyres={"BT"})
-    run = _snakemake(tmp_path, "results/fits/footprints/BT.csv")
+    run = _snakemake(tmp_path, "results/fits/contact/BT.json", "results/fits/contact/MP.json")
     assert run.returncode == 0, run.stderr + run.stdout
     df = pd.read_csv(tmp_path / "results/fits/footprints/BT.csv")
     assert list(df.columns) == ["tyre", "Fz_N", "ac_m", "bc_m", "c", "iou"]
@@ -373,3 +366,13 @@ def test_fit_footprints_rule(tmp_path, shipped_fits):
               "results/logs/fit_footprints/BT.log",
               "results/benchmarks/fit_footprints/BT.tsv"):
         assert (tmp_path / p).stat().st_size > 0, p
+    assert not (tmp_path / "results/fits/footprints/MP.csv").exists()
+    # the a(F) fit of BT comes from the images, that of MP from its table
+    bt = json.loads((tmp_path / "results/fits/contact/BT.json").read_text())
+    mp = json.loads((tmp_path / "results/fits/contact/MP.json").read_text())
+    assert bt["source"] == "images" and mp["source"] == "table"
+    q_img = contact.fit_half_length(df["Fz_N"], df["ac_m"])[:2]
+    assert (bt["qa1_m_per_N"], bt["qa2_m_per_sqrtN"]) == pytest.approx(q_img, rel=1e-4)
+    table = io.read_footprint(DATA / "footprint" / "MP.csv")
+    q_tab = contact.fit_half_length(table["Fz_N"], table["half_length_m"])[:2]
+    assert (mp["qa1_m_per_N"], mp["qa2_m_per_sqrtN"]) == pytest.approx(q_tab, rel=1e-9)

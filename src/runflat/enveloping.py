@@ -189,7 +189,7 @@ def step_basic_curve(X, h, a_e, b_e, c_e, x_step=0.0):
     l_b = step_rise_length(h, a_e, b_e, c_e)
     u = np.clip(d / a_e, 0.0, 1.0)
     rise = h - b_e + b_e * (1.0 - u**c_e) ** (1.0 / c_e)
-    return np.where(d <= 0.0, h, np.where(d < l_b, np.maximum(rise, 0.0), 0.0))
+    return np.where(d <= 0.0, h, np.where(d < l_b, np.clip(rise, 0.0, h), 0.0))
 
 
 def basic_curve(z, dx, a_e, b_e, c_e):

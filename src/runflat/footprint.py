@@ -44,6 +44,13 @@ The chain for one image, each step a small pure function:
 6. :func:`iou` of the fitted super-ellipse (:func:`superellipse_mask`) and the
    envelope, the check that the shape model fits the print.
 
+Limits of the cleaning, measured on synthetic prints (tests/test_footprint.py):
+a speck touching the print, or pieces of a sliver block thinner than a speck
+where a sipe leaves the patch at a shallow angle, move the hull locally by a
+pixel or two; the outline fit averages this to < 0.3 % in ``a_c``. A print
+that is really concave (a "butterfly" print) is convexified, and the IoU,
+taken against the hull, does not show it.
+
 :func:`fit_footprint` runs the chain on an array and converts to metres with
 ``mm_per_pixel``; :func:`fit_footprint_image` does the same for a file.
 Pixel coordinates: ``x`` = column index, ``y`` = row index, pixel centres at
@@ -56,8 +63,6 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
-
-from runflat.io import InputError
 
 __all__ = [
     "FootprintFit",
@@ -153,6 +158,8 @@ def load_grey(path):
         If the file is missing, empty, not an image, or not two-dimensional.
     """
     from PIL import Image, UnidentifiedImageError
+
+    from runflat.io import InputError
 
     path = Path(path)
     if not path.is_file():
@@ -537,6 +544,8 @@ def iou(mask_a, mask_b):
 # the whole chain
 # --------------------------------------------------------------------------- #
 def _check_scale(mm_per_pixel, name):
+    from runflat.io import InputError
+
     try:
         s = float(mm_per_pixel)
     except (TypeError, ValueError):
@@ -578,6 +587,8 @@ def fit_footprint(grey, mm_per_pixel, name="<array>", threshold=None,
         If ``mm_per_pixel`` is missing or not positive, the image holds no
         print, or the print touches the image border (it would be cut off).
     """
+    from runflat.io import InputError
+
     s = _check_scale(mm_per_pixel, name)
     g = np.asarray(grey, dtype=float)
     if g.ndim != 2:

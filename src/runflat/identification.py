@@ -767,9 +767,14 @@ class TyreIdentification:
         One row per test, columns :data:`CONDITION_COLUMNS`, sorted by
         (load_N, cleat_height_mm).
     parameters : pandas.DataFrame
-        Rows ``mean`` then ``joint``, columns :data:`PARAMETER_COLUMNS`. For
-        ``mean`` the standard errors are those of the mean from the
-        between-test scatter; for ``joint`` lmfit's.
+        Rows ``mean`` then ``joint``, columns :data:`PARAMETER_COLUMNS`.
+        ``mean`` is :func:`ridge_mean` of the per-test fits: arithmetic means
+        of ``p_ls``, ``p_ce`` and ``ln kappa``, DerSimonian-Laird
+        random-effects mean of ``1/p_be`` (weights from the per-test standard
+        errors), ``p_ae = (p_be / (p_ce kappa))^(1/p_ce)``; its standard
+        errors are those of the mean (between-test scatter / sqrt(n) for the
+        first three, the random-effects error for ``1/p_be``), propagated
+        linearly. ``joint`` is :func:`fit_joint` with lmfit's errors.
     reproduction : pandas.DataFrame
         Wide table, columns :data:`REPRODUCTION_COLUMNS`: per test, the RMS
         misfit of ``w`` [m] and ``F_ax`` [N] of the per-test fit, of the

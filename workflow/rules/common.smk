@@ -67,6 +67,24 @@ def footprint_input(wildcards):
     return t["footprint"]
 
 
+def footprint_image_inputs(wildcards):
+    """Input of fit_footprints: the tyre's footprint index and its image files read from it."""
+    t = config["tyres"][wildcards.tyre]
+    if "footprint_images" not in t:
+        raise ValueError(f"config key tyres.{wildcards.tyre}: names no 'footprint_images' index, "
+                         "so there are no footprint scans to fit")
+    index = t["footprint_images"]
+    images = []
+    try:
+        from runflat.io import InputError, read_footprint_index
+
+        idx = read_footprint_index(index)
+        images = sorted(idx.loc[idx["tyre"] == wildcards.tyre, "file"])
+    except (InputError, OSError):
+        pass  # missing or malformed index: the job runs and reports it, file and field named
+    return {"index": index, "images": images}
+
+
 wildcard_constraints:
     tyre="[A-Za-z][A-Za-z0-9]*",
     road="[A-Za-z0-9]+",

@@ -38,8 +38,12 @@ def style():
     return plt
 
 
-def save(fig, path):
-    """Save ``fig`` to ``path`` atomically (PNG without timestamp metadata) and close it."""
+def save(fig, path, tight=True):
+    """Save ``fig`` to ``path`` atomically (PNG without timestamp metadata) and close it.
+
+    ``tight=False`` keeps the figure's own margins and skips the extra draw a
+    tight bounding box costs (for figures laid out with fixed margins).
+    """
     import matplotlib.pyplot as plt
 
     from runflat.io import atomic_path
@@ -48,5 +52,5 @@ def save(fig, path):
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format=path.suffix.lstrip(".") or "png",
                     metadata={"Software": None} if path.suffix == ".png" else None,
-                    bbox_inches="tight")
+                    bbox_inches="tight" if tight else None)
     plt.close(fig)

@@ -6,10 +6,23 @@ import numpy as np
 
 from runflat.plots import save, style
 
-__all__ = ["psd_page", "total_stiffness", "wk_weighting"]
+__all__ = ["psd_pages", "psd_page", "total_stiffness", "wk_weighting"]
 
 _LOCATIONS = (("front_axle", "front axle", "C0"), ("rear_axle", "rear axle", "C1"),
               ("cog", "c.o.g.", "k"))
+
+
+_SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def _pow10_label(v, _pos=None):
+    """``10⁻⁴``-style tick label in plain text (mathtext labels are slow to lay out)."""
+    if v <= 0:
+        return ""
+    e = np.log10(v)
+    if abs(e - round(e)) > 1e-6:
+        return ""
+    return "10" + str(int(round(e))).translate(_SUPERSCRIPT)
 
 
 def _fmt(v):
@@ -17,70 +30,96 @@ def _fmt(v):
     return str(int(v)) if v.is_integer() else f"{v:g}"
 
 
-def psd_page(psd, conditions, band_Hz, title, path):
-    """One page of body-acceleration PSDs: a panel per (road, speed), log--log.
+def psd_pages(pages, conditions, band_Hz):
+    """Pages of body-acceleration PSDs: a panel per (road, speed), log--log, three curves.
+
+    All pages share one layout, so one figure is drawn and re-filled page by
+    page (creating the log axes' ticks dominates the time of a fresh figure).
 
     Parameters
     ----------
-    psd : pandas.DataFrame
-        PSD rows of one tyre and one sprung mass: ``road, speed_kmh, location,
-        f_Hz, psd_m2s4_per_Hz`` (locations ``cog``, ``front_axle``, ``rear_axle``).
+    pages : sequence of (pandas.DataFrame, str, path)
+        Per page: the PSD rows of one tyre and one sprung mass (``road,
+        speed_kmh, location, f_Hz, psd_m2s4_per_Hz``; locations ``cog``,
+        ``front_axle``, ``rear_axle``), the page title and the output image.
     conditions : sequence of (str, float)
         (road, speed [km/h]) in panel order; each road is one row of panels.
     band_Hz : (float, float)
         Frequency axis [Hz].
-    title : str
-        Page title.
-    path : str or Path
-        Output image.
 
     Raises
     ------
     ValueError
-        If a condition has no PSD rows.
+        If a page lacks the PSD of a condition or location.
     """
     plt = style()
+    from matplotlib.ticker import (FixedLocator, FuncFormatter, LogLocator, NullFormatter,
+                                   NullLocator)
+
     roads = list(dict.fromkeys(r for r, _ in conditions))
     ncol = max(sum(1 for r, _ in conditions if r == road) for road in roads)
+    lo, hi = float(band_Hz[0]), float(band_Hz[1])
     fig, axes = plt.subplots(len(roads), ncol, figsize=(4.0 * ncol, 2.6 * len(roads)),
                              squeeze=False, sharex=True)
-    lo, hi = float(band_Hz[0]), float(band_Hz[1])
-    groups = {k: g for k, g in psd.groupby(["road", "speed_kmh", "location"], sort=False)}
-    used = set()
+    panels = []                                   # (ax, road, speed, {loc: line})
     for road_i, road in enumerate(roads):
-        speeds = [v for r, v in conditions if r == road]
+        speeds = [float(v) for r, v in conditions if r == road]
         for j in range(ncol):
             ax = axes[road_i, j]
             if j >= len(speeds):
                 ax.set_visible(False)
                 continue
-            speed = float(speeds[j])
-            ymin, ymax = np.inf, 0.0
+            lines = {}
             for loc, label, color in _LOCATIONS:
-                g = groups.get((road, speed, loc))
-                if g is None:
-                    raise ValueError(f"no PSD of location '{loc}' for road {road} at "
-                                     f"{speed:g} km/h ({title})")
-                f = g["f_Hz"].to_numpy(dtype=float)
-                s = g["psd_m2s4_per_Hz"].to_numpy(dtype=float)
-                keep = (f >= lo) & (f <= hi) & (s > 0)
-                ax.loglog(f[keep], s[keep], color=color, label=label,
-                          lw=1.4 if loc == "cog" else 1.0)
-                if keep.any():
-                    ymin, ymax = min(ymin, s[keep].min()), max(ymax, s[keep].max())
-            used.add((road_i, j))
+                lines[loc], = ax.loglog([lo, hi], [1.0, 1.0], color=color, label=label,
+                                        lw=1.4 if loc == "cog" else 1.0)
             ax.set_xlim(lo, hi)
-            if ymax > 0:
-                ax.set_ylim(max(ymin, ymax * 1e-6) / 2, ymax * 2)
-            ax.set_title(f"road {road}, {_fmt(speed)} km/h", fontsize=9)
+            # few ticks, minor ones unlabelled (x) or none (y): tick layout dominates drawing
+            ax.yaxis.set_major_locator(LogLocator(numticks=5))
+            ax.yaxis.set_minor_locator(NullLocator())
+            ax.yaxis.set_major_formatter(FuncFormatter(_pow10_label))
+            ax.xaxis.set_minor_locator(FixedLocator([m * 10.0 ** e for e in range(-1, 4)
+                                                     for m in (2, 5)]))
+            ax.xaxis.set_minor_formatter(NullFormatter())
+            ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+            ax.set_title(f"road {road}, {_fmt(speeds[j])} km/h", fontsize=9)
             if j == 0:
                 ax.set_ylabel("PSD [(m/s²)²/Hz]")
             if road_i == len(roads) - 1:
                 ax.set_xlabel("frequency [Hz]")
+            panels.append((ax, road, speeds[j], lines))
     axes[0, 0].legend(loc="lower left", fontsize=8)
-    fig.suptitle(title)
-    fig.tight_layout()
-    save(fig, path)
+    suptitle = fig.suptitle("", y=0.995)
+    # fixed margins, no tight bounding box: a tight box costs a second full draw per page
+    fig.subplots_adjust(left=0.085, right=0.985, bottom=0.05, top=0.95, wspace=0.2, hspace=0.36)
+    try:
+        for psd, title, path in pages:
+            groups = {(str(r), float(v), str(loc)): g for (r, v, loc), g in
+                      psd.groupby(["road", "speed_kmh", "location"], sort=False)}
+            for ax, road, speed, lines in panels:
+                ymin, ymax = np.inf, 0.0
+                for loc, line in lines.items():
+                    g = groups.get((road, speed, loc))
+                    if g is None:
+                        raise ValueError(f"no PSD of location '{loc}' for road {road} at "
+                                         f"{speed:g} km/h ({title})")
+                    f = g["f_Hz"].to_numpy(dtype=float)
+                    s = g["psd_m2s4_per_Hz"].to_numpy(dtype=float)
+                    keep = (f >= lo) & (f <= hi) & (s > 0)
+                    line.set_data(f[keep], s[keep])
+                    if keep.any():
+                        ymin, ymax = min(ymin, s[keep].min()), max(ymax, s[keep].max())
+                if ymax > 0:                      # at most six decades below the peak
+                    ax.set_ylim(max(ymin, ymax * 1e-6) / 2, ymax * 2)
+            suptitle.set_text(title)
+            save(fig, path, tight=False)
+    finally:
+        plt.close(fig)
+
+
+def psd_page(psd, conditions, band_Hz, title, path):
+    """One page of :func:`psd_pages` (PSD rows of one tyre and sprung mass)."""
+    psd_pages([(psd, title, path)], conditions, band_Hz)
 
 
 def total_stiffness(table, run_flat, path):

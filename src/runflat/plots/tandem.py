@@ -37,7 +37,7 @@ def cleat_fits(curves, path, title=None):
     heights = sorted(curves["cleat_height_mm"].unique())
     nr, nc = len(heights), len(loads)
     fig = plt.figure(figsize=(3.6 * nc, 3.3 * nr))
-    outer = fig.add_gridspec(nr, nc, hspace=0.32, wspace=0.28)
+    outer = fig.add_gridspec(nr, nc, hspace=0.32, wspace=0.28, top=0.93, bottom=0.05)
     handles = None
     for i, h in enumerate(heights):
         for j, load in enumerate(loads):
@@ -66,8 +66,8 @@ def cleat_fits(curves, path, title=None):
             if handles is None:
                 handles = ax_w.get_legend_handles_labels()
     if handles is not None:
-        fig.legend(*handles, loc="upper center", ncol=4, bbox_to_anchor=(0.5, 0.995),
+        fig.legend(*handles, loc="upper center", ncol=4, bbox_to_anchor=(0.5, 0.985),
                    markerscale=5)
     if title:
-        fig.suptitle(title, y=1.02)
+        fig.suptitle(title, y=1.0)
     save(fig, path)
