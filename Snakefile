@@ -10,6 +10,7 @@ configfile: "config.yaml"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/footprints.smk"
 include: "workflow/rules/identify.smk"
 include: "workflow/rules/roads.smk"
 include: "workflow/rules/simulate.smk"

@@ -3,8 +3,10 @@
 # reruns exactly what depends on it. Validated against workflow/schemas/config.schema.yaml.
 
 # ---------------------------------------------------------------- tyres --------
-# One block per tyre. `footprint` names a table (Fz_N, half_length_m) or
-# `footprint_images` an image index (tyre, Fz_N, file, mm_per_pixel); exactly one.
+# One block per tyre. The contact length a(F_z) is fitted either to footprint scans
+# (`footprint_images`: an index csv `tyre, Fz_N, file, mm_per_pixel`, as the study
+# measured it) or to a table of half lengths (`footprint`: csv `Fz_N, half_length_m`,
+# e.g. data/footprint/MP.csv); name exactly one.
 tyres:
   MP:
     name: Michelin Pilot HX
@@ -14,7 +16,7 @@ tyres:
     unsprung_mass_rear_kg: 40.0
     cleat: data/cleat/MP.csv
     stiffness: data/stiffness/MP.csv
-    footprint: data/footprint/MP.csv
+    footprint_images: data/footprint_images/index.csv
   DS:
     name: Dunlop SP Sport 2000*E
     run_flat: false
@@ -23,7 +25,7 @@ tyres:
     unsprung_mass_rear_kg: 40.0
     cleat: data/cleat/DS.csv
     stiffness: data/stiffness/DS.csv
-    footprint: data/footprint/DS.csv
+    footprint_images: data/footprint_images/index.csv
   BT:
     name: Bridgestone Turanza RFT
     run_flat: true
@@ -32,7 +34,7 @@ tyres:
     unsprung_mass_rear_kg: 42.5
     cleat: data/cleat/BT.csv
     stiffness: data/stiffness/BT.csv
-    footprint: data/footprint/BT.csv
+    footprint_images: data/footprint_images/index.csv
   GE:
     name: Goodyear Eagle NCT5 EMT
     run_flat: true
@@ -41,7 +43,7 @@ tyres:
     unsprung_mass_rear_kg: 42.5
     cleat: data/cleat/GE.csv
     stiffness: data/stiffness/GE.csv
-    footprint: data/footprint/GE.csv
+    footprint_images: data/footprint_images/index.csv
 
 # ---------------------------------------------------------------- roads --------
 # A road is a measured file (`file`, optionally scaled by `scale`) or an ISO 8608

@@ -192,8 +192,9 @@ def bench_workflow(root):
         if not (root / "results" / sub).exists():
             shutil.move(str(root / sub), str(root / "results" / sub))
     snake = Path(sys.executable).with_name("snakemake")
+    env = dict(os.environ, PATH=f"{Path(sys.executable).parent}{os.pathsep}{os.environ['PATH']}")
     t = time.perf_counter()
-    r = subprocess.run([str(snake), "--cores", "1", "--quiet", "rules"], cwd=root,
+    r = subprocess.run([str(snake), "--cores", "1", "--quiet", "rules"], cwd=root, env=env,
                        capture_output=True, text=True)
     wall = time.perf_counter() - t
     if r.returncode != 0:

@@ -541,7 +541,7 @@ def total_stiffness_csv(table):
     for c in out.columns:
         if c == "axle":
             continue
-        d = 3 if c == DIFF_PCT else (1 if c == "load_N" else 0)
+        d = 3 if c == DIFF_PCT else 0
         out[c] = [fmt_value(v, d) for v in table[c]]
     return out.astype(str)
 

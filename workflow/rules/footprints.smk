@@ -20,4 +20,4 @@ rule fit_footprints:
 
 
 FINAL += [f"results/figures/identification/footprints_{t}.png"
-          for t in config["tyres"] if "footprint_images" in config["tyres"][t]]
+          for t in TYRES if "footprint_images" in config["tyres"][t]]

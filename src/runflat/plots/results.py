@@ -154,10 +154,11 @@ def total_stiffness(table, run_flat, path):
                     ls="-" if run_flat[t] else "--", label=f"{t}{'*' if run_flat[t] else ''}")
         ax.set_title(f"{axle} suspension + tyre")
         ax.set_ylabel("k_tot [kN/m]")
-        for c in conv:
+        for i_c, c in enumerate(conv):          # colour of the RFT, dash pattern per conv. tyre
             for r in rft:
                 d = (g[r].to_numpy(dtype=float) / g[c].to_numpy(dtype=float) - 1.0) * 100.0
-                axd.plot(F, d, lw=0.8, alpha=0.7, label=f"{r} vs {c}")
+                axd.plot(F, d, lw=0.9, alpha=0.8, color=f"C{tyres.index(r)}",
+                         ls=("-", "--", ":", "-.")[i_c % 4], label=f"{r} vs {c}")
         if conv and rft:
             axd.plot(F, g[DIFF_PCT].to_numpy(dtype=float), "k", lw=1.8,
                      label="RFT avg vs conv. avg")
@@ -197,7 +198,7 @@ def wk_weighting(f_Hz, wk, band_Hz, path):
     ax.legend(loc="lower center")
     axdb.semilogx(f, 20.0 * np.log10(np.maximum(w, 1e-12)), "C0")
     axdb.axvspan(band_Hz[0], band_Hz[1], color="C2", alpha=0.08)
-    axdb.set_ylim(-40, 5)
+    axdb.set_ylim(-60, 5)
     axdb.set_xlabel("frequency [Hz]")
     axdb.set_ylabel("W_k [dB]")
     save(fig, path)

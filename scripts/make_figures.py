@@ -1,0 +1,38 @@
+"""The result figures: PSD pages per tyre and sprung mass, total stiffness, W_k (MODEL.md 7).
+
+One job draws them all: the figures are cheap, starting matplotlib is not.
+"""
+from _helpers import setup
+
+log = setup(snakemake)
+
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+
+from runflat.comfort import wk_weighting  # noqa: E402
+from runflat.plots import results as figs  # noqa: E402
+from runflat.tables import conditions_from_roads, total_stiffness_table  # noqa: E402
+from runflat.tyre import load_tyre  # noqa: E402
+
+p, inp, out = snakemake.params, snakemake.input, snakemake.output
+run_flat = dict(p.run_flat)
+
+psd = pd.read_parquet(inp.psd)
+groups = {(str(t), float(m)): g for (t, m), g in psd.groupby(["tyre", "sprung_mass_kg"])}
+pages = []
+for (tyre, mass), path in zip(p.pages, out.psd):
+    g = groups.get((str(tyre), float(mass)))
+    if g is None:
+        raise ValueError(f"{inp.psd}: no PSD rows for tyre {tyre} at {mass} kg")
+    kind = "run-flat" if run_flat[tyre] else "conventional"
+    pages.append((g, f"{tyre} ({kind}), sprung mass {mass} kg: body acceleration PSD", path))
+figs.psd_pages(pages, conditions_from_roads(p.roads, p.speeds_kmh), p.psd_band_Hz)
+log.info("%d PSD pages written", len(pages))
+
+stiffness = total_stiffness_table([load_tyre(f) for f in inp.tyres], dict(p.suspension_N_per_m),
+                                  p.load_range_N, p.n_points)
+figs.total_stiffness(stiffness, run_flat, out.total_stiffness)
+
+f = np.logspace(np.log10(p.wk_range_Hz[0]), np.log10(p.wk_range_Hz[1]), 600)
+figs.wk_weighting(f, wk_weighting(f), p.comfort_band_Hz, out.wk)
+log.info("total stiffness and W_k figures written")
