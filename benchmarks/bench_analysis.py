@@ -5,15 +5,15 @@ conditions x 2 sprung masses; 1170 m of road after the lead-in at 1000 Hz,
 float32 columns and ``runflat`` metadata as the simulate stage writes them)
 and four tyre parameter files, then times
 
-* by default, the library calls the analyse-stage scripts make, in one
-  process on one thread (``analyse_runs``, the canonical CSVs, the Appendix-5
-  and summary tables, the 8 PSD pages, the total-stiffness and W_k figures,
-  REPORT.md);
+* by default, the library calls the analyse-stage scripts make, in one fresh
+  Python process on one thread, imports included (``analyse_runs``, the
+  canonical CSVs, the Appendix-5 and summary tables, the 8 PSD pages, the
+  total-stiffness and W_k figures, REPORT.md);
 * with ``--workflow``, the real Snakemake rules of ``workflow/rules/analyse.smk``
   (``snakemake --cores 1``) in a scratch directory holding the synthetic runs,
   so that job start-up is included.
 
-The signals are filtered noise with ride-like spectra (body bounce near
+Exit status 1 if the timed part takes 30 s or more. The signals are filtered noise with ride-like spectra (body bounce near
 1.3 Hz, wheel hop near 12 Hz, amplitude growing with road roughness); they are
 made only to exercise the code at the real data size.
 
@@ -114,7 +114,7 @@ def synth_runs(root):
 def bench_library(root, files):
     """Time the analyse-stage library calls in this process; return {step: seconds}."""
     times = {}
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     import pandas as pd
 
     from runflat import io
@@ -122,7 +122,7 @@ def bench_library(root, files):
     from runflat.comfort import analyse_runs, wk_weighting
     from runflat.plots import results as figs
     from runflat.tyre import load_tyre
-    times["imports"] = time.perf_counter() - t0
+    times["imports (pandas, runflat)"] = time.perf_counter() - t0
 
     run_flat = {t: v[0] for t, v in TYRES.items()}
     tyres = list(TYRES)
@@ -175,6 +175,7 @@ def bench_library(root, files):
     io.write_text(text, out / "REPORT.md")
     times["REPORT.md"] = time.perf_counter() - t
     times["total"] = time.perf_counter() - t0
+    times["total CPU"] = time.process_time() - c0
     return times
 
 
@@ -211,7 +212,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--workflow", action="store_true", help="time the Snakemake rules instead")
     ap.add_argument("--keep", type=Path, help="write into this directory and keep it")
+    ap.add_argument("--library-only", type=Path, help=argparse.SUPPRESS)
     args = ap.parse_args()
+    if args.library_only:
+        files = json.loads((args.library_only / "files.json").read_text())
+        print(json.dumps(bench_library(args.library_only, [(Path(p), e) for p, e in files])))
+        return 0
     root = args.keep or Path(tempfile.mkdtemp(prefix="bench_analysis_"))
     root.mkdir(parents=True, exist_ok=True)
     try:
@@ -226,11 +232,19 @@ def main():
             print(f"snakemake --cores 1, analyse stage: {wall:.2f} s wall  (limit 30 s)")
             total = wall
         else:
-            times = bench_library(root, [(p, e) for p, e in files])
+            # a fresh interpreter, so that the imports (scipy, pandas, matplotlib) are timed too
+            (root / "files.json").write_text(json.dumps([(str(p), e) for p, e in files]))
+            r = subprocess.run([sys.executable, __file__, "--library-only", str(root)],
+                               capture_output=True, text=True)
+            if r.returncode != 0:
+                sys.stderr.write(r.stdout + r.stderr)
+                raise SystemExit("library benchmark failed")
+            times = json.loads(r.stdout.strip().splitlines()[-1])
             for k, v in times.items():
                 print(f"  {k:28s} {v:7.2f} s")
             total = times["total"]
-            print(f"analysis + tables + figures + report, one process: {total:.2f} s  (limit 30 s)")
+            print(f"analysis + tables + figures + report, one process: {total:.2f} s wall, "
+                  f"{times['total CPU']:.2f} s CPU  (limit 30 s)")
         return 0 if total < 30.0 else 1
     finally:
         if args.keep is None:

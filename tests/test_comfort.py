@@ -3,7 +3,6 @@
 import json
 
 import numpy as np
-import pandas as pd
 import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
@@ -274,10 +273,11 @@ def test_analyse_runs_refuses_mismatched_or_bad_files(tmp_path):
         comfort.analyse_runs([p, p2], {"MP": False}, SEG)
 
 
-def test_metrics_frame_types():
+def test_run_metrics_of_a_vehicle_at_rest_are_zero():
     m, psd = comfort.run_metrics(
         {c: np.zeros(int(10 * FS)) for c in comfort.RUN_COLUMNS}, FS, SEG)
     assert set(m) == set(comfort.METRIC_COLUMNS) - {"tyre", "run_flat", "road", "speed_kmh",
                                                      "sprung_mass_kg", "liftoff_warning"}
     assert all(v == 0.0 for v in m.values())
-    assert isinstance(pd.Series(psd["cog"]).sum(), float)
+    assert set(psd) == {"f_Hz", "cog", "front_axle", "rear_axle"}
+    assert all(np.all(psd[k] == 0.0) for k in ("cog", "front_axle", "rear_axle"))

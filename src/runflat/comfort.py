@@ -308,7 +308,11 @@ def comfort_index(f_Hz, psd_acc, band_Hz=(0.5, 80.0)):
     float
         Frequency-weighted RMS acceleration [m/s^2].
     """
-    return float(np.sqrt(band_integral(f_Hz, psd_acc, band_Hz, weight=wk_weighting(f_Hz))))
+    f = np.asarray(f_Hz, dtype=float)
+    frac, df = _bin_fractions(f, band_Hz)
+    sel = frac > 0                      # W_k only where it is needed (long records: many bins)
+    s = np.asarray(psd_acc, dtype=float)[sel]
+    return float(np.sqrt(np.sum(s * wk_weighting(f[sel]) ** 2 * frac[sel]) * df))
 
 
 def rms(x):

@@ -648,39 +648,41 @@ def run(car, tyre, x_m, basic_m, speed_kmh, **kwargs):
 # plain-numpy reference (solve_ivp)
 # --------------------------------------------------------------------------- #
 def _tyre_numpy(setup, X, z_a, axle):
-    """Root of the follower loop for one wheel by Brent's method on ``u = sqrt(F)``."""
+    """Root of the follower loop for one wheel by Brent's method on ``u = sqrt(F)``.
+
+    A separate scalar transcription of MODEL.md sections 2-4 (``numpy.interp``
+    for ``B``), independent of the numba kernel.
+    """
     from scipy.optimize import brentq
 
-    from runflat.contact import half_length as a_of_F
-    from runflat.enveloping import two_point_follower
-    from runflat.stiffness import force
-
     t = setup.tyre
+    k1, k2, p_ls = t.k1_N_per_m, t.k2_N_per_m2, t.p_ls
+    qa1, qa2 = t.qa1_m_per_N, t.qa2_m_per_sqrtN
+    F_top = (qa2 / (2.0 * -qa1)) ** 2 if qa1 < 0 else np.inf  # a(F) held beyond its maximum
     d_s = setup.static_deflections_m[axle]
-    Xa = np.array([X])
+    xg, B = setup.x_grid_m, setup.basic_m
 
     def implied(u):
-        l_s = 2.0 * t.p_ls * a_of_F(u * u, t.qa1_m_per_N, t.qa2_m_per_sqrtN)
-        w = float(two_point_follower(Xa, setup.x_grid_m, setup.basic_m, l_s)[0][0])
+        F = min(u * u, F_top)
+        l_s = 2.0 * p_ls * (qa1 * F + qa2 * math.sqrt(F))
+        w = 0.5 * (float(np.interp(X + 0.5 * l_s, xg, B)) + float(np.interp(X - 0.5 * l_s, xg, B)))
         d = d_s + w - z_a
-        return float(force(d, t.k1_N_per_m, t.k2_N_per_m2)), w, d
+        return (k1 * d + k2 * d * d if d > 0.0 else 0.0), w, d
 
     G0, w, d = implied(0.0)
     if G0 == 0.0:                       # off the ground at zero contact length: lift-off
         return 0.0, w, d
-    G_max = float(force(d_s + setup.basic_m.max() - z_a, t.k1_N_per_m, t.k2_N_per_m2))
-    u = brentq(lambda u: implied(u)[0] - u * u, 0.0, np.sqrt(G_max) + 1.0,
-               xtol=1e-13, rtol=1e-14, maxiter=200)
+    d_max = d_s + float(B.max()) - z_a
+    u_max = math.sqrt(k1 * d_max + k2 * d_max * d_max) + 1.0
+    u = brentq(lambda u: implied(u)[0] - u * u, 0.0, u_max, xtol=1e-12, rtol=1e-14, maxiter=200)
     return implied(u)
 
 
 def rhs(t, y, setup):
     """Plain-numpy state derivative, for :func:`scipy.integrate.solve_ivp`.
 
-    Same model as the kernel (MODEL.md sections 1-4), built from the library's
-    numpy functions (:func:`runflat.contact.half_length`,
-    :func:`runflat.enveloping.two_point_follower` with ``numpy.interp``,
-    :func:`runflat.stiffness.force`); the follower's algebraic loop is solved by
+    Same model as the kernel (MODEL.md sections 1-4), transcribed separately
+    in plain Python with ``numpy.interp``; the follower's algebraic loop is solved by
     :func:`scipy.optimize.brentq` on ``u = sqrt(F_z)`` over ``[0, u_max]``
     (lift-off, ``F_z = 0``, when the wheel is off the road at zero contact length).
 

@@ -466,6 +466,8 @@ def metrics_csv(metrics, tyres, conditions, masses):
         All columns as strings, rows sorted by (mass, condition, tyre).
         Runs outside the given grid sort last, by their values.
     """
+    import pandas as pd
+
     from runflat.comfort import METRIC_COLUMNS
 
     t_rank = {str(t): i for i, t in enumerate(tyres)}
@@ -489,8 +491,6 @@ def metrics_csv(metrics, tyres, conditions, masses):
     for c, d in METRIC_DECIMALS.items():
         out[c] = df[c].map(lambda v, d=d: fmt_value(v, d))
     out["liftoff_warning"] = df["liftoff_warning"].map(lambda b: "true" if b else "false")
-    import pandas as pd
-
     return pd.DataFrame(out, columns=list(METRIC_COLUMNS)).reset_index(drop=True).astype(str)
 
 

@@ -1,10 +1,9 @@
 # Stage 4: responses, comfort and the study's result tables (MODEL.md sections 7 and 8).
 #   analyse_runs      all runs -> metrics (RMS, comfort index, lift-off) and body PSDs
-#   result_tables     Appendix-5 tables per sprung mass and the summary table (CSV + Markdown)
-#   psd_figures       one PSD page per tyre and sprung mass
-#   total_stiffness   series stiffness of suspension and tyre over the load range (CSV + figure)
-#   wk_figure         the ISO 2631-1 W_k weighting
+#   result_tables     Appendix-5 tables per sprung mass, the summary table, total stiffness
+#   result_figures    PSD pages per tyre and sprung mass, total stiffness, the W_k weighting
 #   make_report       results/REPORT.md, generated from the numbers
+# Few, coarse jobs: each is a fresh Python process, and starting one costs more than the work.
 ANALYSIS = config["analysis"]
 RESULT_GRID = dict(
     tyres=TYRES,
@@ -16,6 +15,14 @@ RESULT_GRID = dict(
 MASS_LABELS = [fmt_num(m) for m in MASSES]
 APPENDIX5 = expand("results/tables/appendix5_{mass}kg.{ext}", mass=MASS_LABELS, ext=["csv", "md"])
 PSD_PAGES = [(t, m) for m in MASS_LABELS for t in TYRES]
+STIFFNESS = dict(
+    suspension_N_per_m={
+        "front": config["vehicle"]["suspension_stiffness_front_N_per_m"],
+        "rear": config["vehicle"]["suspension_stiffness_rear_N_per_m"],
+    },
+    load_range_N=ANALYSIS["total_stiffness_load_N"],
+    n_points=81,  # 100 N steps over the shipped 0-8000 N
+)
 
 
 rule analyse_runs:
@@ -42,16 +49,19 @@ rule analyse_runs:
 
 
 rule result_tables:
-    """Appendix-5 tables (four per sprung mass) and the summary table (the report's Table 4.4)."""
+    """Appendix-5 tables per sprung mass, the summary (Table 4.4), total stiffness (CSV + Markdown)."""
     input:
         metrics="results/metrics.parquet",
+        tyres=expand("results/tyres/{tyre}.json", tyre=TYRES),
     output:
         appendix_csv=expand("results/tables/appendix5_{mass}kg.csv", mass=MASS_LABELS),
         appendix_md=expand("results/tables/appendix5_{mass}kg.md", mass=MASS_LABELS),
         summary_csv="results/tables/summary.csv",
         summary_md="results/tables/summary.md",
+        stiffness="results/tables/total_stiffness.csv",
     params:
         **RESULT_GRID,
+        **STIFFNESS,
     log:
         "results/logs/result_tables/all.log",
     benchmark:
@@ -60,59 +70,28 @@ rule result_tables:
         "../../scripts/make_tables.py"
 
 
-rule psd_figures:
-    """Body-acceleration PSD pages: per tyre and sprung mass, a panel per (road, speed)."""
+rule result_figures:
+    """PSD pages (per tyre and sprung mass, a panel per road and speed), total stiffness, W_k."""
     input:
         psd="results/psd.parquet",
-    output:
-        [f"results/figures/psd/{t}_{m}kg.png" for t, m in PSD_PAGES],
-    params:
-        **RESULT_GRID,
-        pages=PSD_PAGES,
-        psd_band_Hz=ANALYSIS["psd_plot_band_Hz"],
-    log:
-        "results/logs/psd_figures/all.log",
-    benchmark:
-        "results/benchmarks/psd_figures/all.tsv"
-    script:
-        "../../scripts/plot_psd_pages.py"
-
-
-rule total_stiffness:
-    """Total stiffness of suspension and tyre in series, RFT vs conventional (MODEL.md 7)."""
-    input:
         tyres=expand("results/tyres/{tyre}.json", tyre=TYRES),
     output:
-        table="results/tables/total_stiffness.csv",
-        figure="results/figures/total_stiffness.png",
+        psd=[f"results/figures/psd/{t}_{m}kg.png" for t, m in PSD_PAGES],
+        total_stiffness="results/figures/total_stiffness.png",
+        wk="results/figures/wk_weighting.png",
     params:
-        suspension_N_per_m={
-            "front": config["vehicle"]["suspension_stiffness_front_N_per_m"],
-            "rear": config["vehicle"]["suspension_stiffness_rear_N_per_m"],
-        },
-        load_range_N=ANALYSIS["total_stiffness_load_N"],
-        n_points=81,
-    log:
-        "results/logs/total_stiffness/all.log",
-    benchmark:
-        "results/benchmarks/total_stiffness/all.tsv"
-    script:
-        "../../scripts/total_stiffness.py"
-
-
-rule wk_figure:
-    """The ISO 2631-1 W_k weighting curve, with the comfort band."""
-    output:
-        "results/figures/wk_weighting.png",
-    params:
+        **RESULT_GRID,
+        **STIFFNESS,
+        pages=PSD_PAGES,
+        psd_band_Hz=ANALYSIS["psd_plot_band_Hz"],
         comfort_band_Hz=ANALYSIS["comfort_band_Hz"],
-        range_Hz=[0.1, 400.0],
+        wk_range_Hz=[0.1, 400.0],
     log:
-        "results/logs/wk_figure/all.log",
+        "results/logs/result_figures/all.log",
     benchmark:
-        "results/benchmarks/wk_figure/all.tsv"
+        "results/benchmarks/result_figures/all.tsv"
     script:
-        "../../scripts/plot_wk.py"
+        "../../scripts/make_figures.py"
 
 
 rule make_report:
@@ -121,6 +100,7 @@ rule make_report:
         metrics="results/metrics.parquet",
         stiffness="results/tables/total_stiffness.csv",
         tables=APPENDIX5 + ["results/tables/summary.md"],
+        figures=rules.result_figures.output,  # REPORT.md links to them
     output:
         "results/REPORT.md",
     params:
