@@ -49,7 +49,7 @@ CASES = [
     (["roads", "2", "speeds_kmh"], [], "roads.2.speeds_kmh", "at least 1"),
     (["roads", "3", "speeds_kmh"], [50, -80], "roads.3.speeds_kmh.1", "greater than 0"),
     (["grid", "tyres"], ["MP", "MP", "GE"], "grid.tyres", "duplicate"),
-    (["tyres", "GE", "footprint_images"], "data/footprint_images/index.csv", "tyres.GE",
+    (["tyres", "GE", "footprint"], "data/footprint/GE.csv", "tyres.GE",
      "exactly one of 'footprint'"),
 ]
 

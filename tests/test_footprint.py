@@ -324,11 +324,14 @@ def _workflow(tmp_path, image_tyres):
 
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
     for t, v in cfg["tyres"].items():
-        for k in ("cleat", "stiffness", "footprint"):
+        for k in ("cleat", "stiffness"):
             v[k] = str(ROOT / v[k])
+        v.pop("footprint", None)
+        v.pop("footprint_images", None)
         if t in image_tyres:
-            del v["footprint"]
             v["footprint_images"] = str(INDEX)
+        else:
+            v["footprint"] = str(DATA / "footprint" / f"{t}.csv")
     for v in cfg["roads"].values():
         if "file" in v:
             v["file"] = str(ROOT / v["file"])

@@ -129,6 +129,34 @@ def test_effective_height_is_the_two_point_follower_at_the_tyre_load(road):
     assert np.abs(r["w_front_m"] - w_fixed).max() > 1e-4
 
 
+def test_follower_loop_solution_is_self_consistent_and_matches_brent(road):
+    from runflat import stiffness
+
+    tyre = make_tyre("GE")
+    car = make_car(tyre)
+    x, B = shipped_basic(road, tyre, 8.0)
+    s = simulate.prepare(car, tyre, x, B, 50.0, lead_in_m=0.0, record_length_m=5.0, **SIM)
+    rng = np.random.default_rng(4)
+    d_s = s.static_deflections_m[0]
+    n_contact = 0
+    for _ in range(400):
+        X = rng.uniform(20.0, 380.0)
+        d0 = rng.uniform(-0.004, 0.03)        # deflection under the wheel's lowest point
+        z_a = d_s + np.interp(X, x, B) - d0
+        guess = rng.uniform(0.0, 8000.0) if d0 > 0 else 0.0
+        F, w, d = simulate.tyre_force(s, X, z_a, 0, F_guess=guess)
+        # the library's own functions reproduce the force from the spacing at that force
+        l_s = 2 * tyre.p_ls * contact.half_length(F, tyre.qa1_m_per_N, tyre.qa2_m_per_sqrtN)
+        w_lib, _ = enveloping.two_point_follower(np.array([X]), x, B, l_s)
+        G = float(stiffness.force(d_s + w_lib[0] - z_a, tyre.k1_N_per_m, tyre.k2_N_per_m2))
+        assert abs(G - F) < 1e-5 and abs(w - w_lib[0]) < 1e-10
+        # Brent's method on the scalar reference finds the same root
+        F_ref, _, _ = simulate._tyre_numpy(s, X, z_a, 0)
+        assert F == pytest.approx(F_ref, abs=1e-4)
+        n_contact += F > 0
+    assert 300 < n_contact < 400  # both contact and lift-off states were tried
+
+
 def test_newton_for_the_whole_car(road):
     tyre = make_tyre("DS")
     car = make_car(tyre)
@@ -165,6 +193,24 @@ def test_lead_in_sampling_and_end_margins(road):
     r2 = simulate.run(car, tyre, x, B, 100.0, lead_in_m=30.0, record_length_m=50.0, **SIM)
     assert r2["t_s"].size == int(50.0 / (V * 1e-3) + 1e-9)
     np.testing.assert_array_equal(r2["acc_cog"], r["acc_cog"][: r2["t_s"].size])
+
+
+def test_lead_in_removes_the_start_up_transient():
+    # the same recorded 1.17 km, simulation started 70 m apart: statistics must not notice
+    tyre = make_tyre("MP")
+    car = make_car(tyre)
+    x, z = read_road(DATA / "road" / "measured_road.csv")
+    B = enveloping.basic_curve(z, x[1] - x[0], *tyre.cam)
+    k = 1400  # 70 m
+    early = simulate.run(car, tyre, x, B, 120.0, lead_in_m=100.0, **SIM)
+    late = simulate.run(car, tyre, x[k:], B[k:], 120.0, lead_in_m=30.0, **SIM)
+    np.testing.assert_allclose(late["x_front_m"], early["x_front_m"], atol=1e-9)
+    np.testing.assert_allclose(rms(late), rms(early), rtol=5e-4)
+    # without the lead-in the start-up transient shows in the first second
+    cold = simulate.run(car, tyre, x[k + 600:], B[k + 600:], 120.0, lead_in_m=0.0, **SIM)
+    i0 = np.searchsorted(early["x_front_m"], cold["x_front_m"][0] - 1e-6)
+    a = early["acc_cog"][i0:i0 + 1000]
+    assert np.abs(cold["acc_cog"][:1000] - a).max() > 0.1 * np.sqrt(np.mean(a**2))
 
 
 # --------------------------------------------------------------------------- #

@@ -17,7 +17,6 @@ from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 __all__ = [
     "InputError",
@@ -87,6 +86,8 @@ def read_table(path, columns, min_rows=1):
         If the file is missing or empty, uses another delimiter, lacks a
         column, holds non-numeric or non-finite values, or has too few rows.
     """
+    import pandas as pd
+
     path = Path(path)
     if not path.is_file():
         raise InputError(path, None, "file not found")
@@ -304,6 +305,8 @@ def read_footprint_index(path):
         ``mm_per_pixel`` (the image concerned is named), loads that look like
         kN, or two scans of one tyre at the same load.
     """
+    import pandas as pd
+
     path = Path(path)
     num = read_table(path, ["Fz_N"], min_rows=1)
     raw = pd.read_csv(path, dtype=str, skipinitialspace=True)

@@ -33,12 +33,19 @@ always, so a root exists and bisection is the fallback), to a residual of
 ``a ~ q_a2 sqrt(F)`` makes ``dh/dF`` infinite at lift-off; there plain
 fixed-point passes ``F -> l_s -> w -> F`` stop contracting (their factor is
 about ``k_t p_ls |da/dF| |B'(X+l_s/2) - B'(X-l_s/2)| / 2``, ~0.1 at static
-load but unbounded as ``F -> 0``). Only near lift-off (``F_z`` of a few tens of N)
-can the loop have more than one root; the solver then keeps the one reached
-from the previous load. ``follower_iterations = k`` replaces the solve by
-``k + 1`` plain passes (``0``: spacing from the previous evaluation's force,
-no iteration); ``tests/test_simulate.py`` shows the choice changes the RMS
-metrics by far less than 0.5 %.
+load but unbounded as ``F -> 0``). The root can be non-unique: over a dip where
+the wheel's lowest point (``l_s = 0``) is off the basic curve, both lift-off
+(``F_z = 0``) and a loaded patch bridging the dip solve the loop. The solver
+continues from the previous load, so a tyre in contact stays on the contact
+branch while that exists, and a lifted tyre touches down when its lowest point
+reaches ``B``; on the shipped grid the bridging state holds in at most 0.03 %
+of the samples (the state-only :func:`rhs` reference takes lift-off there).
+The starting guess of the stages half a step on is extrapolated with the
+stage-0 force trend of the last step, which saves about a third of the solve's
+work. ``follower_iterations = k`` replaces the solve by ``k + 1`` plain passes
+(``0``: spacing from the previous evaluation's force, no iteration);
+``tests/test_simulate.py`` shows the choice changes the RMS metrics by far
+less than 0.5 %.
 
 **Start and end.** The front axle starts where the rear follower is clear of
 the basic curve's first ``a_e`` (end effects of the dilation), at the static
@@ -81,6 +88,7 @@ __all__ = [
     "metadata",
     "to_table",
     "half_length",
+    "tyre_force",
 ]
 
 #: output columns, in file order
@@ -106,7 +114,7 @@ _NOUT = 11  # acc_cog, acc_f, acc_r, acc_u1, acc_u2, F1, F2, w1, w2, d1, d2
 # --------------------------------------------------------------------------- #
 # numba kernel
 # --------------------------------------------------------------------------- #
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _half_length(F, qa1, qa2, F_cap):
     """``a(F) = qa1 F + qa2 sqrt(F)`` [m], zero for ``F <= 0``, load capped at ``F_cap``.
 
@@ -119,7 +127,7 @@ def _half_length(F, qa1, qa2, F_cap):
     return qa1 * F + qa2 * math.sqrt(F)
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _interp(B, x0, inv_dx, X):
     """Linear interpolation of ``B`` on the uniform grid ``x0 + i dx``, held at the ends.
 
@@ -136,7 +144,7 @@ def _interp(B, x0, inv_dx, X):
     return B[i] + (s - i) * dB, dB * inv_dx
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _follow(u, X, z_a, d_s, k1, k2, p_ls, qa1, qa2, F_cap, B, x0, inv_dx):
     """Tyre force implied by a trial load ``F = u^2`` (one pass of the follower loop).
 
@@ -216,9 +224,9 @@ def _tyre(X, z_a, F_guess, d_s, k1, k2, p_ls, qa1, qa2, F_cap, B, x0, inv_dx, n_
     return G, w, d
 
 
-@njit(cache=True)
-def _rhs(t, y, dy, aux, p, B, x0, inv_dx, X_start, V, n_iter):
-    """State derivative of the 4-DOF half-vehicle (MODEL.md section 1).
+@njit(cache=True, inline="always")
+def _rhs(t, y, dy, row, aux, p, B, x0, inv_dx, X_start, V, n_iter):
+    """State derivative of the 4-DOF half-vehicle (MODEL.md section 1) into ``dy[row]``.
 
     ``y = (z_s, phi, z_a1, z_a2, z_s', phi', z_a1', z_a2')``; ``aux`` holds the
     previous tyre forces on entry (guesses of the algebraic loop) and
@@ -233,14 +241,14 @@ def _rhs(t, y, dy, aux, p, B, x0, inv_dx, X_start, V, n_iter):
     b = p[_B]
     Fs1 = p[_KS1] * (y[2] - y[0] + a * y[1]) + p[_DS1] * (y[6] - y[4] + a * y[5])
     Fs2 = p[_KS2] * (y[3] - y[0] - b * y[1]) + p[_DS2] * (y[7] - y[4] - b * y[5])
-    dy[0] = y[4]
-    dy[1] = y[5]
-    dy[2] = y[6]
-    dy[3] = y[7]
-    dy[4] = (Fs1 + Fs2) / p[_MS]
-    dy[5] = (-a * Fs1 + b * Fs2) / p[_IY]
-    dy[6] = (-Fs1 + F1 - p[_F1S]) / p[_M1]
-    dy[7] = (-Fs2 + F2 - p[_F2S]) / p[_M2]
+    dy[row, 0] = y[4]
+    dy[row, 1] = y[5]
+    dy[row, 2] = y[6]
+    dy[row, 3] = y[7]
+    dy[row, 4] = (Fs1 + Fs2) / p[_MS]
+    dy[row, 5] = (-a * Fs1 + b * Fs2) / p[_IY]
+    dy[row, 6] = (-Fs1 + F1 - p[_F1S]) / p[_M1]
+    dy[row, 7] = (-Fs2 + F2 - p[_F2S]) / p[_M2]
     aux[0] = F1
     aux[1] = F2
     aux[2] = w1
@@ -251,56 +259,100 @@ def _rhs(t, y, dy, aux, p, B, x0, inv_dx, X_start, V, n_iter):
 
 @njit(cache=True)
 def _integrate(y0, p, B, x0, inv_dx, X_start, V, dt, n_steps, k_first, n_sub, n_iter, out):
-    """Fixed-step RK4 from ``t = 0`` to ``n_steps dt``; fills ``out`` at the sample steps.
+    """Fixed-step classical RK4 from ``t = 0`` to ``n_steps dt``; fills ``out`` at the samples.
 
-    Returns 0 on success, else ``k + 1`` where ``k`` is the step after which
-    the state became non-finite.
+    The four stages run in one loop (one inlined right-hand side). Returns 0
+    on success, else ``k + 1`` where ``k`` is the step after which the state
+    became non-finite.
     """
     y = y0.copy()
     yt = np.empty(8)
-    s1 = np.empty(8)
-    s2 = np.empty(8)
-    s3 = np.empty(8)
-    s4 = np.empty(8)
+    K = np.empty((4, 8))
+    c = np.array([0.0, 0.5, 0.5, 1.0])         # stage times / dt; also the stage weights of K
+    wgt = np.array([1.0, 2.0, 2.0, 1.0]) / 6.0
     aux = np.zeros(6)
     aux[0] = p[_F1S]
     aux[1] = p[_F2S]
     a = p[_A]
     b = p[_B]
-    h2 = 0.5 * dt
-    h6 = dt / 6.0
     j = 0
+    next_sample = k_first
+    # tyre forces at stage 0 of this and the previous step: a linear predictor of the
+    # follower loop's starting guess for the stages half a step later (solve mode only)
+    F0 = np.empty(2)
+    F0_prev = np.empty(2)
+    F0_prev[0] = p[_F1S]
+    F0_prev[1] = p[_F2S]
     for k in range(n_steps + 1):
         t = k * dt
-        _rhs(t, y, s1, aux, p, B, x0, inv_dx, X_start, V, n_iter)
-        if k >= k_first and (k - k_first) % n_sub == 0:
-            out[j, 0] = s1[4]
-            out[j, 1] = s1[4] - a * s1[5]
-            out[j, 2] = s1[4] + b * s1[5]
-            out[j, 3] = s1[6]
-            out[j, 4] = s1[7]
-            for c in range(6):
-                out[j, 5 + c] = aux[c]
-            j += 1
-        if k == n_steps:
-            break
-        for i in range(8):
-            yt[i] = y[i] + h2 * s1[i]
-        _rhs(t + h2, yt, s2, aux, p, B, x0, inv_dx, X_start, V, n_iter)
-        for i in range(8):
-            yt[i] = y[i] + h2 * s2[i]
-        _rhs(t + h2, yt, s3, aux, p, B, x0, inv_dx, X_start, V, n_iter)
-        for i in range(8):
-            yt[i] = y[i] + dt * s3[i]
-        _rhs(t + dt, yt, s4, aux, p, B, x0, inv_dx, X_start, V, n_iter)
+        for st in range(4):
+            if st == 0:
+                for i in range(8):
+                    yt[i] = y[i]
+            else:
+                h = c[st] * dt
+                for i in range(8):
+                    yt[i] = y[i] + h * K[st - 1, i]
+                if n_iter < 0 and st != 2:
+                    for q in range(2):
+                        g = aux[q] + 0.5 * (F0[q] - F0_prev[q])
+                        aux[q] = g if g > 0.0 else 0.0
+            _rhs(t + c[st] * dt, yt, K, st, aux, p, B, x0, inv_dx, X_start, V, n_iter)
+            if st == 0:
+                for q in range(2):
+                    F0_prev[q] = F0[q] if k > 0 else aux[q]
+                    F0[q] = aux[q]
+                if k == next_sample:
+                    out[j, 0] = K[0, 4]
+                    out[j, 1] = K[0, 4] - a * K[0, 5]
+                    out[j, 2] = K[0, 4] + b * K[0, 5]
+                    out[j, 3] = K[0, 6]
+                    out[j, 4] = K[0, 7]
+                    for q in range(6):
+                        out[j, 5 + q] = aux[q]
+                    j += 1
+                    next_sample += n_sub
+                if k == n_steps:
+                    return 0
         ok = True
         for i in range(8):
-            y[i] += h6 * (s1[i] + 2.0 * s2[i] + 2.0 * s3[i] + s4[i])
+            y[i] += dt * (wgt[0] * K[0, i] + wgt[1] * K[1, i] + wgt[2] * K[2, i]
+                          + wgt[3] * K[3, i])
             if not math.isfinite(y[i]):
                 ok = False
         if not ok:
             return k + 1
     return 0
+
+
+def tyre_force(setup, X, z_a, axle, F_guess=None, follower_iterations=None):
+    """The kernel's tyre force for one wheel state (for checks of the follower loop).
+
+    Parameters
+    ----------
+    setup : RunSetup
+    X : float
+        Wheel-centre position on the basic curve [m].
+    z_a : float
+        Unsprung displacement from static equilibrium [m].
+    axle : int
+        0 front, 1 rear (static deflection used).
+    F_guess : float, optional
+        Starting guess [N]; default the static load.
+    follower_iterations : int, optional
+        As in :func:`prepare`; ``None`` solves the loop.
+
+    Returns
+    -------
+    F, w, d : float
+        Tyre force [N], effective height [m], deflection [m].
+    """
+    p = setup.params
+    F_guess = setup.static_loads_N[axle] if F_guess is None else float(F_guess)
+    n_iter = -1 if follower_iterations is None else int(follower_iterations)
+    return _tyre(float(X), float(z_a), F_guess, p[_D1S + axle], p[_K1], p[_K2], p[_PLS],
+                 p[_QA1], p[_QA2], p[_FCAP], setup.basic_m, float(setup.x_grid_m[0]),
+                 1.0 / setup.dx_m, n_iter)
 
 
 def half_length(load_N, qa1, qa2):
@@ -684,7 +736,9 @@ def rhs(t, y, setup):
     Same model as the kernel (MODEL.md sections 1-4), transcribed separately
     in plain Python with ``numpy.interp``; the follower's algebraic loop is solved by
     :func:`scipy.optimize.brentq` on ``u = sqrt(F_z)`` over ``[0, u_max]``
-    (lift-off, ``F_z = 0``, when the wheel is off the road at zero contact length).
+    (lift-off, ``F_z = 0``, whenever the wheel's lowest point is off the basic
+    curve: the kernel differs only where a loaded patch bridges a dip, see the
+    module docstring).
 
     Parameters
     ----------

@@ -1,0 +1,49 @@
+"""Simulate one grid point: the half-vehicle with one tyre over one basic curve at one speed."""
+from _helpers import setup
+
+log = setup(snakemake)
+
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+import pyarrow.parquet as pq  # noqa: E402
+
+from runflat import simulate  # noqa: E402
+from runflat.io import InputError, atomic_path  # noqa: E402
+from runflat.tyre import load_tyre  # noqa: E402
+from runflat.vehicle import HalfCar  # noqa: E402
+
+p = snakemake.params
+label = f"grid point tyre={p.tyre} road={p.road} speed={p.speed_kmh:g} km/h mass={p.mass_kg:g} kg"
+sim = p.simulation
+
+tyre = load_tyre(snakemake.input.tyre)
+path = snakemake.input.basic_curve
+names = pq.read_schema(path).names
+for col in ("x_m", "basic_m"):
+    if col not in names:
+        raise InputError(path, col, f"required column missing (found {names})")
+table = pq.read_table(path, columns=["x_m", "basic_m"])
+x = table.column("x_m").to_numpy().astype(np.float64)
+B = table.column("basic_m").to_numpy().astype(np.float64)
+
+car = HalfCar.for_tyre(dict(p.vehicle), p.mass_kg, tyre)
+t0 = time.perf_counter()
+setup_ = simulate.prepare(car, tyre, x, B, p.speed_kmh, time_step_s=sim["time_step_s"],
+                          sample_rate_Hz=sim["sample_rate_Hz"], lead_in_m=sim["lead_in_m"],
+                          label=label)
+series = simulate.integrate(setup_)
+elapsed = time.perf_counter() - t0
+meta = simulate.metadata(setup_, tyre=p.tyre, road=p.road, speed_kmh=p.speed_kmh,
+                         sprung_mass_kg=p.mass_kg)
+with atomic_path(snakemake.output[0]) as tmp:
+    pq.write_table(simulate.to_table(series, meta), tmp)
+
+log.info("%s: %d steps, %d samples (%.1f m after a %.0f m lead-in) in %.2f s; RMS acc_cog %.3f "
+         "m/s^2, RMS dyn. load front/rear %.0f/%.0f N; lift-off front/rear %.2f/%.2f %%",
+         label, setup_.n_steps, setup_.n_samples,
+         series["x_front_m"][-1] - series["x_front_m"][0], setup_.lead_in_m, elapsed,
+         np.sqrt(np.mean(series["acc_cog"] ** 2)),
+         np.sqrt(np.mean(series["dyn_load_front_N"] ** 2)),
+         np.sqrt(np.mean(series["dyn_load_rear_N"] ** 2)),
+         100 * series["liftoff_front"].mean(), 100 * series["liftoff_rear"].mean())
