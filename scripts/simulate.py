@@ -3,7 +3,12 @@ from _helpers import setup
 
 log = setup(snakemake)
 
+import sys  # noqa: E402
 import time  # noqa: E402
+
+# Start-up matters: this runs once per grid point. The kernel needs no BLAS, but numba
+# imports scipy's (0.3 s) on first use unless told it is absent.
+sys.modules.setdefault("scipy.linalg.cython_blas", None)
 
 import numpy as np  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
@@ -23,7 +28,7 @@ names = pq.read_schema(path).names
 for col in ("x_m", "basic_m"):
     if col not in names:
         raise InputError(path, col, f"required column missing (found {names})")
-table = pq.read_table(path, columns=["x_m", "basic_m"])
+table = pq.ParquetFile(path).read(columns=["x_m", "basic_m"])  # (read_table imports datasets)
 x = table.column("x_m").to_numpy().astype(np.float64)
 B = table.column("basic_m").to_numpy().astype(np.float64)
 
