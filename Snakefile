@@ -9,6 +9,9 @@ min_version("8.20")
 configfile: "config.yaml"
 
 
+report: "workflow/report/workflow.rst"
+
+
 include: "workflow/rules/common.smk"
 include: "workflow/rules/footprints.smk"
 include: "workflow/rules/identify.smk"

@@ -7,6 +7,12 @@ a logged traceback (a bug), exiting non-zero either way.
 
 import logging
 import sys
+from pathlib import Path
+
+try:  # installed (README) or, e.g. in a --use-conda environment, from the checkout
+    import runflat  # noqa: F401
+except ImportError:
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "src"))
 
 
 def setup(snakemake):

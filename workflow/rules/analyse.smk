@@ -31,7 +31,8 @@ rule analyse_runs:
         runs=run_files("runs"),
     output:
         metrics="results/metrics.parquet",
-        metrics_csv="results/metrics.csv",
+        metrics_csv=report("results/metrics.csv", caption="../report/metrics.rst",
+                           category="3 Results", subcategory="Tables", labels={"table": "metrics"}),
         psd="results/psd.parquet",
     params:
         **RESULT_GRID,
@@ -44,6 +45,8 @@ rule analyse_runs:
         "results/logs/analyse_runs/all.log",
     benchmark:
         "results/benchmarks/analyse_runs/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/analyse_runs.py"
 
@@ -54,9 +57,13 @@ rule result_tables:
         metrics="results/metrics.parquet",
         tyres=expand("results/tyres/{tyre}.json", tyre=TYRES),
     output:
-        appendix_csv=expand("results/tables/appendix5_{mass}kg.csv", mass=MASS_LABELS),
+        appendix_csv=[report(f"results/tables/appendix5_{m}kg.csv", caption="../report/appendix5.rst",
+                             category="3 Results", subcategory="Tables",
+                             labels={"table": f"Appendix 5, {m} kg"}) for m in MASS_LABELS],
         appendix_md=expand("results/tables/appendix5_{mass}kg.md", mass=MASS_LABELS),
-        summary_csv="results/tables/summary.csv",
+        summary_csv=report("results/tables/summary.csv", caption="../report/summary.rst",
+                           category="3 Results", subcategory="Tables",
+                           labels={"table": "summary (Table 4.4)"}),
         summary_md="results/tables/summary.md",
         stiffness="results/tables/total_stiffness.csv",
     params:
@@ -66,6 +73,8 @@ rule result_tables:
         "results/logs/result_tables/all.log",
     benchmark:
         "results/benchmarks/result_tables/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/make_tables.py"
 
@@ -76,9 +85,14 @@ rule result_figures:
         psd="results/psd.parquet",
         tyres=expand("results/tyres/{tyre}.json", tyre=TYRES),
     output:
-        psd=[f"results/figures/psd/{t}_{m}kg.png" for t, m in PSD_PAGES],
-        total_stiffness="results/figures/total_stiffness.png",
-        wk="results/figures/wk_weighting.png",
+        psd=[report(f"results/figures/psd/{t}_{m}kg.png", caption="../report/psd.rst",
+                    category="3 Results", subcategory="PSDs",
+                    labels={"tyre": t, "sprung mass": f"{m} kg"}) for t, m in PSD_PAGES],
+        total_stiffness=report("results/figures/total_stiffness.png",
+                               caption="../report/total_stiffness.rst", category="3 Results",
+                               subcategory="Figures", labels={"figure": "total stiffness"}),
+        wk=report("results/figures/wk_weighting.png", caption="../report/wk.rst",
+                  category="3 Results", subcategory="Figures", labels={"figure": "W_k"}),
     params:
         **RESULT_GRID,
         **STIFFNESS,
@@ -90,6 +104,8 @@ rule result_figures:
         "results/logs/result_figures/all.log",
     benchmark:
         "results/benchmarks/result_figures/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/make_figures.py"
 
@@ -119,6 +135,8 @@ rule make_report:
         "results/logs/make_report/all.log",
     benchmark:
         "results/benchmarks/make_report/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/make_report.py"
 

@@ -45,6 +45,11 @@ def run_files(kind="runs"):
             for r in GRID.itertuples()]
 
 
+def run_output(path):
+    """Per-run time series are temporary unless `simulation.keep_series` is set."""
+    return path if config["simulation"]["keep_series"] else temp(path)
+
+
 def tyre_cfg(wildcards):
     return config["tyres"][wildcards.tyre]
 

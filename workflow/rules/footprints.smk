@@ -10,11 +10,15 @@ rule fit_footprints:
         unpack(footprint_image_inputs),
     output:
         table="results/fits/footprints/{tyre}.csv",
-        figure="results/figures/identification/footprints_{tyre}.png",
+        figure=report("results/figures/identification/footprints_{tyre}.png",
+                      caption="../report/footprints.rst", category="1 Identification",
+                      subcategory="Footprints", labels={"tyre": "{tyre}"}),
     log:
         "results/logs/fit_footprints/{tyre}.log",
     benchmark:
         "results/benchmarks/fit_footprints/{tyre}.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/fit_footprints.py"
 

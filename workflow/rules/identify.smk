@@ -9,11 +9,15 @@ rule fit_stiffness:
         tyre_inputs("stiffness"),
     output:
         fit="results/fits/stiffness/{tyre}.json",
-        figure="results/figures/identification/stiffness_{tyre}.png",
+        figure=report("results/figures/identification/stiffness_{tyre}.png",
+                      caption="../report/stiffness.rst", category="1 Identification",
+                      subcategory="Stiffness", labels={"tyre": "{tyre}"}),
     log:
         "results/logs/fit_stiffness/{tyre}.log",
     benchmark:
         "results/benchmarks/fit_stiffness/{tyre}.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/fit_stiffness.py"
 
@@ -30,6 +34,8 @@ rule fit_contact_length:
         "results/logs/fit_contact_length/{tyre}.log",
     benchmark:
         "results/benchmarks/fit_contact_length/{tyre}.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/fit_contact_length.py"
 
@@ -44,7 +50,9 @@ rule fit_tandem:
         parameters="results/fits/tandem/{tyre}_parameters.csv",
         reproduction="results/fits/tandem/{tyre}_reproduction.csv",
         report="results/fits/reports/{tyre}.txt",
-        figure="results/figures/identification/tandem_{tyre}.png",
+        figure=report("results/figures/identification/tandem_{tyre}.png",
+                      caption="../report/tandem.rst", category="1 Identification",
+                      subcategory="Tandem cams", labels={"tyre": "{tyre}"}),
     params:
         unloaded_radius_m=lambda w: config["tyres"][w.tyre]["unloaded_radius_m"],
         bounds=config["identification"]["bounds"],
@@ -53,6 +61,8 @@ rule fit_tandem:
         "results/logs/fit_tandem/{tyre}.log",
     benchmark:
         "results/benchmarks/fit_tandem/{tyre}.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/fit_tandem.py"
 
@@ -72,6 +82,8 @@ rule tyre_parameters:
         "results/logs/tyre_parameters/{tyre}.log",
     benchmark:
         "results/benchmarks/tyre_parameters/{tyre}.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/tyre_parameters.py"
 
@@ -87,13 +99,27 @@ rule fit_tables:
         footprints=[f"results/fits/footprints/{t}.csv" for t in ALL_TYRES
                     if "footprint_images" in config["tyres"][t]],
     output:
-        stiffness="results/fits/stiffness.csv",
-        contact="results/fits/contact_length.csv",
+        stiffness=report("results/fits/stiffness.csv", caption="../report/stiffness_table.rst",
+                         category="1 Identification", subcategory="Tables",
+                         labels={"table": "stiffness"}),
+        contact=report("results/fits/contact_length.csv", caption="../report/contact_table.rst",
+                       category="1 Identification", subcategory="Tables",
+                       labels={"table": "contact length"}),
         conditions="results/fits/tandem_conditions.parquet",
-        parameters="results/fits/tandem_parameters.csv",
-        reproduction="results/fits/tandem_reproduction.csv",
-        footprints="results/fits/footprints.csv",
-        figure="results/figures/identification/contact_length.png",
+        parameters=report("results/fits/tandem_parameters.csv",
+                          caption="../report/tandem_parameters.rst",
+                          category="1 Identification", subcategory="Tables",
+                          labels={"table": "tandem parameters"}),
+        reproduction=report("results/fits/tandem_reproduction.csv",
+                            caption="../report/tandem_reproduction.rst",
+                            category="1 Identification", subcategory="Tables",
+                            labels={"table": "tandem reproduction"}),
+        footprints=report("results/fits/footprints.csv", caption="../report/footprints_table.rst",
+                          category="1 Identification", subcategory="Tables",
+                          labels={"table": "footprints"}),
+        figure=report("results/figures/identification/contact_length.png",
+                      caption="../report/contact_length.rst", category="1 Identification",
+                      subcategory="Contact length", labels={"figure": "a(F_z)"}),
     params:
         tyres=ALL_TYRES,
         load_range_N=[0.0, 6000.0],
@@ -101,6 +127,8 @@ rule fit_tables:
         "results/logs/fit_tables/all.log",
     benchmark:
         "results/benchmarks/fit_tables/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/fit_tables.py"
 

@@ -24,6 +24,8 @@ rule prepare_road:
         "results/logs/prepare_road/{road}.log",
     benchmark:
         "results/benchmarks/prepare_road/{road}.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/prepare_road.py"
 
@@ -33,10 +35,14 @@ rule analyse_roads:
     input:
         roads=expand("results/roads/road{road}.parquet", road=ROADS),
     output:
-        table="results/roads/roads.csv",
+        table=report("results/roads/roads.csv", caption="../report/roads_table.rst",
+                     category="2 Roads", labels={"table": "ISO 8608 classes"}),
         psd="results/roads/psd.parquet",
-        profile=f"results/figures/roads/road{ROADS[0]}_profile.png",
-        psd_figure="results/figures/roads/road_psd.png",
+        profile=report(f"results/figures/roads/road{ROADS[0]}_profile.png",
+                       caption="../report/road_profile.rst", category="2 Roads",
+                       labels={"figure": f"road {ROADS[0]} profile"}),
+        psd_figure=report("results/figures/roads/road_psd.png", caption="../report/road_psd.rst",
+                          category="2 Roads", labels={"figure": "road PSDs"}),
     params:
         roads=ROADS,
         scales={r: config["roads"][r].get("scale", 1.0) for r in ROADS},
@@ -48,6 +54,8 @@ rule analyse_roads:
         "results/logs/analyse_roads/all.log",
     benchmark:
         "results/benchmarks/analyse_roads/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/analyse_roads.py"
 
@@ -63,6 +71,8 @@ rule basic_curve:
         "results/logs/basic_curve/{tyre}_road{road}.log",
     benchmark:
         "results/benchmarks/basic_curve/{tyre}_road{road}.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/basic_curve.py"
 
@@ -74,7 +84,8 @@ rule plot_basic_curves:
         curves=expand("results/basic_curves/{tyre}_road{road}.parquet", tyre=TYRES,
                       road=BASIC_CURVE_FIGURE_ROAD),
     output:
-        "results/figures/roads/basic_curves.png",
+        report("results/figures/roads/basic_curves.png", caption="../report/basic_curves.rst",
+               category="2 Roads", labels={"figure": "basic curves"}),
     params:
         road=BASIC_CURVE_FIGURE_ROAD,
         tyres=TYRES,
@@ -83,6 +94,8 @@ rule plot_basic_curves:
         "results/logs/plot_basic_curves/all.log",
     benchmark:
         "results/benchmarks/plot_basic_curves/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/plot_basic_curves.py"
 

@@ -2,11 +2,8 @@
 # (tyre x road x speed x sprung mass; 64 for the shipped config), so `snakemake -j2` runs two
 # at a time and a cluster executor can spread them. The run files feed the analysis stage only
 # and are temporary unless `simulation.keep_series` is true; they are not final targets.
-SIMULATION = config["simulation"]
-
-
-def _run_output(path):
-    return path if SIMULATION["keep_series"] else temp(path)
+# what the integration depends on (keep_series only decides whether the output is temporary)
+SIMULATION = {k: v for k, v in config["simulation"].items() if k != "keep_series"}
 
 
 rule simulate:
@@ -15,7 +12,7 @@ rule simulate:
         tyre="results/tyres/{tyre}.json",
         basic_curve="results/basic_curves/{tyre}_road{road}.parquet",
     output:
-        _run_output("results/runs/{mass}kg/{tyre}_road{road}_{speed}kmh.parquet"),
+        run_output("results/runs/{mass}kg/{tyre}_road{road}_{speed}kmh.parquet"),
     params:
         vehicle=config["vehicle"],
         simulation=SIMULATION,
@@ -27,5 +24,7 @@ rule simulate:
         "results/logs/simulate/{mass}kg_{tyre}_road{road}_{speed}kmh.log",
     benchmark:
         "results/benchmarks/simulate/{mass}kg_{tyre}_road{road}_{speed}kmh.tsv"
+    conda:
+        "../envs/runflat.yaml"
     script:
         "../../scripts/simulate.py"
