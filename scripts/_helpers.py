@@ -38,3 +38,86 @@ def setup(snakemake):
 
     sys.excepthook = hook
     return log
+
+
+def mock_snakemake(rulename, root_dir=None, configfiles=None, **wildcards):
+    """The ``snakemake`` object of one job, built from the Snakefile, to run a script by hand.
+
+    For debugging outside Snakemake (the pattern of PyPSA-Eur): every script
+    starts with::
+
+        if "snakemake" not in globals():
+            from _helpers import mock_snakemake
+            snakemake = mock_snakemake("fit_stiffness", tyre="MP")
+
+    so ``python scripts/fit_stiffness.py`` (or running it in a debugger or
+    notebook) does what the job of that rule and those wildcards would do.
+    Inside a Snakemake job ``snakemake`` is defined and nothing here is
+    imported.
+
+    Parameters
+    ----------
+    rulename : str
+        Rule of the job.
+    root_dir : str or Path, optional
+        Project directory holding the ``Snakefile`` (the workflow's working
+        directory); default the parent of this ``scripts/`` directory.
+    configfiles : str or list of str, optional
+        Config files replacing the Snakefile's ``configfile:`` (like
+        ``snakemake --configfile``); default the Snakefile's own.
+    **wildcards : str
+        Wildcard values of the job; exactly the rule's wildcards.
+
+    Returns
+    -------
+    snakemake.iocontainers.Snakemake
+        ``input``, ``output``, ``params``, ``wildcards``, ``log``, ``threads``,
+        ``resources``, ``config`` and ``rule`` as the job would see them;
+        paths are absolute. Output and log directories are created.
+
+    Notes
+    -----
+    Like a real job, this leaves the working directory at ``root_dir`` (the
+    workflow's relative paths, e.g. image files named in an index, resolve
+    there). Inputs must exist already (run Snakemake up to the job's inputs
+    first, e.g. ``snakemake -j2 --until <rule>``); nothing is checked for
+    being up to date.
+    """
+    import os
+
+    from snakemake.api import SnakemakeApi
+    from snakemake.dag import DAG
+    from snakemake.iocontainers import Snakemake
+    from snakemake.jobs import Job
+    from snakemake.settings.types import (ConfigSettings, DAGSettings, OutputSettings,
+                                          ResourceSettings)
+
+    root = Path(root_dir).resolve() if root_dir is not None else Path(__file__).resolve().parents[1]
+    snakefile = root / "Snakefile"
+    if not snakefile.is_file():
+        raise FileNotFoundError(f"mock_snakemake: no Snakefile in {root}")
+    if isinstance(configfiles, (str, Path)):
+        configfiles = [configfiles]
+    config_settings = ConfigSettings(
+        configfiles=[Path(f).resolve() for f in configfiles or []])
+    with SnakemakeApi(OutputSettings(enable_file_logging=False)) as api:
+        workflow_api = api.workflow(resource_settings=ResourceSettings(cores=1),
+                                    config_settings=config_settings,
+                                    snakefile=snakefile, workdir=root)
+        workflow = workflow_api.dag(DAGSettings()).workflow_api._workflow  # parsed Snakefile
+        rule = workflow.get_rule(rulename)
+        expected, given = set(rule.wildcard_names), set(wildcards)
+        if expected != given:
+            raise ValueError(f"mock_snakemake: rule {rulename} has wildcards {sorted(expected)}, "
+                             f"got {sorted(given)}")
+        job = Job(rule, DAG(workflow, rules=[rule]), {k: str(v) for k, v in wildcards.items()})
+        for files in (job.input, job.output, job.log):
+            for i, f in enumerate(files):
+                files[i] = str(root / f)
+        smk = Snakemake(job.input, job.output, job.params, job.wildcards, job.threads,
+                        job.resources, job.log, workflow.config, rule.name, None,
+                        str(root / "scripts"))
+    for f in [*smk.output, *smk.log]:
+        Path(f).parent.mkdir(parents=True, exist_ok=True)
+    os.chdir(root)
+    return smk

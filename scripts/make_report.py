@@ -11,10 +11,27 @@ from runflat.tables import conditions_from_roads, report_markdown  # noqa: E402
 p = snakemake.params
 metrics = pd.read_parquet(snakemake.input.metrics)
 stiffness = pd.read_csv(snakemake.input.stiffness, dtype={"axle": str})
+sections = []
+studies = dict(p.items()).get("studies") or {}  # only when a study is enabled (studies.smk)
+if studies:
+    from runflat import studies as st
+
+    inp = dict(snakemake.input.items())
+    if "uncertainty" in studies:
+        u = studies["uncertainty"]
+        sections.append(st.uncertainty_section(
+            pd.read_csv(inp["uncertainty"], dtype={"quantity": str, "table": str}),
+            u["realisations"], u["roads"], float(u["confidence"]),
+            realisation_roads=pd.read_csv(inp["uncertainty_roads"], dtype={"road": str})))
+    if "attribution" in studies:
+        a = studies["attribution"]
+        sections.append(st.attribution_section(
+            pd.read_csv(inp["attribution"], dtype={"quantity": str, "table": str}),
+            a["bases"], a["donors"]))
 text = report_markdown(
     metrics, p.tyres, dict(p.run_flat), conditions_from_roads(p.roads, p.speeds_kmh), p.masses,
     float(p.liftoff_warning_fraction), stiffness=stiffness, tyre_names=dict(p.tyre_names),
-    files=dict(p.files),
+    files=dict(p.files), sections=sections,
 )
 io.write_text(text, snakemake.output[0])
 log.info("REPORT.md written (%d lines)", text.count("\n"))

@@ -8,12 +8,25 @@ import pandas as pd  # noqa: E402
 from runflat import io, road  # noqa: E402
 
 p = snakemake.params
-x, z = road.road_from_config(
-    p.road, snakemake.wildcards.road,
-    wheelbase_m=p.wheelbase_m,
-    lead_in_m=p.lead_in_m, welch_segment_s=p.welch_segment_s,
-    generation_band=tuple(p.generation_band),
-)
+if "realisation" in p.road:  # a road realisation of the uncertainty study (runflat.studies)
+    from runflat.studies import realisation_profile
+
+    base = pd.read_parquet(snakemake.input[0])
+    x, z, gd = realisation_profile(
+        base["x_m"].to_numpy(), base["z_m"].to_numpy(), p.road, snakemake.wildcards.road,
+        wheelbase_m=p.wheelbase_m, lead_in_m=p.lead_in_m, welch_segment_s=p.welch_segment_s,
+        generation_band=tuple(p.generation_band),
+    )
+    log.info("road %s: realisation %d of road %s at its fitted G_d(n0) = %.4g m^3, seed %d",
+             snakemake.wildcards.road, p.road["realisation"]["k"], p.road["realisation"]["base"],
+             gd, p.road["realisation"]["seed"])
+else:
+    x, z = road.road_from_config(
+        p.road, snakemake.wildcards.road,
+        wheelbase_m=p.wheelbase_m,
+        lead_in_m=p.lead_in_m, welch_segment_s=p.welch_segment_s,
+        generation_band=tuple(p.generation_band),
+    )
 log.info("road %s: %d points, %g m, spacing %g m, z from %.4g to %.4g m",
          snakemake.wildcards.road, x.size, x[-1] - x[0], x[1] - x[0], z.min(), z.max())
 io.write_parquet(pd.DataFrame({"x_m": x.astype("float64"), "z_m": z.astype("float64")}),

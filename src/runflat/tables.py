@@ -563,7 +563,7 @@ def _pct_change(new, old):
 
 
 def report_markdown(metrics, tyres, run_flat, conditions, masses, liftoff_warning_fraction,
-                    stiffness=None, tyre_names=None, files=None):
+                    stiffness=None, tyre_names=None, files=None, sections=None):
     """Text of ``results/REPORT.md``: the study's findings with the numbers filled in.
 
     Parameters
@@ -586,6 +586,11 @@ def report_markdown(metrics, tyres, run_flat, conditions, masses, liftoff_warnin
         Full tyre names.
     files : mapping of str to str or None
         Label -> relative link of the tables and figures, listed at the end.
+    sections : sequence of str or None
+        Further Markdown sections (each starting with a level-2 heading), put
+        after the summary and before the file list: the optional studies'
+        (:func:`runflat.studies.uncertainty_section`,
+        :func:`runflat.studies.attribution_section`).
 
     Returns
     -------
@@ -728,6 +733,8 @@ def report_markdown(metrics, tyres, run_flat, conditions, masses, liftoff_warnin
                                 "Rear [%]"], rows, ["l", "l", "r", "r", "r", "r"]))
 
     lines += ["", summary_markdown(summ).replace("# Summary", "## Summary", 1).rstrip()]
+    for sec in sections or ():
+        lines += ["", sec.rstrip()]
     if files:
         lines += ["", "## Files", ""]
         lines += [f"- [{label}]({link})" for label, link in files.items()]

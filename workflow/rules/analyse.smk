@@ -117,6 +117,7 @@ rule make_report:
         stiffness="results/tables/total_stiffness.csv",
         tables=APPENDIX5 + ["results/tables/summary.md"],
         figures=rules.result_figures.output,  # REPORT.md links to them
+        **STUDY_REPORT_INPUTS,  # tables of the enabled studies (studies.smk); none by default
     output:
         "results/REPORT.md",
     params:
@@ -130,7 +131,9 @@ rule make_report:
             "Total stiffness": "figures/total_stiffness.png",
             "W_k weighting": "figures/wk_weighting.png",
             **{f"PSD {t}, {m} kg": f"figures/psd/{t}_{m}kg.png" for t, m in PSD_PAGES},
+            **STUDY_REPORT_FILES,
         },
+        **STUDY_REPORT_PARAMS,
     log:
         "results/logs/make_report/all.log",
     benchmark:

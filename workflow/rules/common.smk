@@ -54,8 +54,25 @@ def tyre_cfg(wildcards):
     return config["tyres"][wildcards.tyre]
 
 
+# Roads that are not config blocks: the realisations of the uncertainty study, name -> block
+# (filled in by studies.smk when the study is enabled; see runflat.studies.realisation_block).
+EXTRA_ROADS = {}
+
+
 def road_cfg(wildcards):
-    return config["roads"][wildcards.road]
+    if wildcards.road in config["roads"]:
+        return config["roads"][wildcards.road]
+    return EXTRA_ROADS[wildcards.road]
+
+
+def road_input(wildcards):
+    """Input of prepare_road: the measured file, the base road of a realisation, or nothing."""
+    block = road_cfg(wildcards)
+    if "file" in block:
+        return [block["file"]]
+    if "realisation" in block:
+        return [f"results/roads/road{block['realisation']['base']}.parquet"]
+    return []
 
 
 def tyre_inputs(kind):
@@ -91,7 +108,8 @@ def footprint_image_inputs(wildcards):
 
 
 wildcard_constraints:
-    tyre="[A-Za-z][A-Za-z0-9]*",
+    # a config tyre code, or a hybrid tyre of the attribution study (runflat.studies.derived_code)
+    tyre="[A-Za-z][A-Za-z0-9]*(?:-[a-z]+-[A-Za-z][A-Za-z0-9]*)?",
     road="[A-Za-z0-9]+",
     speed="[0-9.]+",
     mass="[0-9.]+",

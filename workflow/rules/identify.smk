@@ -75,6 +75,8 @@ rule tyre_parameters:
         tandem="results/fits/tandem/{tyre}_parameters.csv",
     output:
         "results/tyres/{tyre}.json",
+    wildcard_constraints:
+        tyre="[A-Za-z][A-Za-z0-9]*",  # config tyres only; hybrids come from study_derived_tyre
     params:
         tyre=lambda w: {"code": w.tyre, **config["tyres"][w.tyre]},
         method=config["identification"]["use"],

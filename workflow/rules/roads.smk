@@ -9,8 +9,9 @@ BASIC_CURVE_FIGURE_ROAD = ROADS[-1]   # the last grid road (road 4, the roughest
 rule prepare_road:
     """Road profile x_m, z_m: the file's positions and scaled heights, or a generated ISO profile."""
     input:
-        # the measured file, if the road is one (a generated road has no input)
-        lambda w: [config["roads"][w.road]["file"]] if "file" in config["roads"][w.road] else [],
+        # the measured file, if the road is one (a generated road has no input; a realisation
+        # of the uncertainty study reads its base road)
+        road_input,
     output:
         "results/roads/road{road}.parquet",
     params:

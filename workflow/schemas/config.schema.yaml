@@ -183,15 +183,45 @@ properties:
     type: object
     additionalProperties: false
     properties:
+      # the grid repeated on N ISO 8608 realisations of each road (runflat.studies)
       uncertainty:
         type: object
         additionalProperties: false
         properties:
-          enabled: {type: boolean}
-          realisations: {type: integer, minimum: 2}
-          seed: {type: integer, minimum: 0}
+          enabled: {type: boolean, default: false}
+          realisations: {type: integer, minimum: 2, default: 20}
+          seed: {type: integer, minimum: 0, default: 2006}
+          confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95}
+          # subsets of grid.roads / grid.sprung_masses_kg (default: all) to cut the cost
+          roads:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: [string, integer]}
+          sprung_masses_kg:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+      # one-at-a-time swaps of tyre property groups (runflat.studies)
       attribution:
         type: object
         additionalProperties: false
         properties:
-          enabled: {type: boolean}
+          enabled: {type: boolean, default: false}
+          # default: the grid's conventional tyres / its run-flat tyres / all groups
+          bases:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string}
+          donors:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string}
+          groups:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: string, enum: [stiffness, enveloping, unsprung_mass]}

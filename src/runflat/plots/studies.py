@@ -1,0 +1,134 @@
+"""Figures of the optional studies: difference intervals over road realisations and
+the attribution of the differences to tyre property groups (see :mod:`runflat.studies`)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from runflat.plots import save, style
+
+__all__ = ["uncertainty_intervals", "attribution_bars"]
+
+_GROUP_COLOURS = {"stiffness": "C0", "enveloping": "C2", "unsprung_mass": "C1",
+                  "remainder": "0.6"}
+
+
+def _labels(columns):
+    from runflat.tables import QUANTITIES
+
+    names = {q.column: (f"T{q.table} " + q.title.split(" (")[0].replace("RMS ", "")
+                        + (f", {q.part}" if q.part else "")) for q in QUANTITIES}
+    return [names.get(c, c) for c in columns]
+
+
+def _fmt(v):
+    v = float(v)
+    return str(int(v)) if v.is_integer() else f"{v:g}"
+
+
+def uncertainty_intervals(table, per_realisation, path, confidence=0.95):
+    """Mean difference with its confidence and prediction intervals, per quantity and mass.
+
+    One panel per sprung mass; per quantity a row with the single
+    realisations (grey dots), the prediction interval (thin bar), the
+    confidence interval of the mean (thick bar), the mean (dot) and the
+    measured road's value (red cross).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        :func:`runflat.studies.uncertainty_table`.
+    per_realisation : pandas.DataFrame
+        ``realisation, quantity, sprung_mass_kg, difference_pct``.
+    path : str or Path
+        Output image.
+    confidence : float
+        Level of the intervals, for the legend.
+    """
+    plt = style()
+    masses = list(dict.fromkeys(float(m) for m in table["sprung_mass_kg"]))
+    quantities = list(dict.fromkeys(table["quantity"]))
+    c = f"{100 * confidence:g}"
+    fig, axes = plt.subplots(1, len(masses), figsize=(4.6 * len(masses) + 1.6, 0.55 * len(quantities) + 1.4),
+                             squeeze=False, sharey=True)
+    y = np.arange(len(quantities))[::-1]
+    for ax, m in zip(axes[0], masses):
+        t = table[np.isclose(table["sprung_mass_kg"].astype(float), m)].set_index("quantity")
+        p = per_realisation[np.isclose(per_realisation["sprung_mass_kg"].astype(float), m)]
+        for yi, q in zip(y, quantities):
+            r = t.loc[q]
+            d = p.loc[p["quantity"] == q, "difference_pct"].to_numpy(dtype=float)
+            ax.plot(d, np.full(d.size, yi + 0.22), "o", ms=2.5, color="0.6", zorder=1,
+                    label="realisations" if yi == y[0] else None)
+            ax.plot([r["pi_low_pct"], r["pi_high_pct"]], [yi, yi], color="C0", lw=1.0, zorder=2,
+                    label=f"{c} % prediction interval" if yi == y[0] else None)
+            ax.plot([r["ci_low_pct"], r["ci_high_pct"]], [yi, yi], color="C0", lw=5.0,
+                    solid_capstyle="butt", alpha=0.6, zorder=3,
+                    label=f"{c} % CI of the mean" if yi == y[0] else None)
+            ax.plot([r["mean_pct"]], [yi], "o", color="C0", ms=4, zorder=4,
+                    label="mean" if yi == y[0] else None)
+            ax.plot([r["measured_road_pct"]], [yi], "x", color="C3", ms=7, mew=1.8, zorder=5,
+                    label="measured road" if yi == y[0] else None)
+        ax.axvline(0.0, color="k", lw=0.8)
+        ax.set_title(f"sprung mass {_fmt(m)} kg")
+        ax.set_xlabel("run-flat vs conventional, Total [%]")
+        ax.set_yticks(y)
+        ax.set_yticklabels(_labels(quantities))
+        ax.set_ylim(y.min() - 0.6, y.max() + 0.8)
+    n = int(table["n"].max()) if len(table) else 0
+    axes[0, -1].legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=8)
+    fig.suptitle(f"Differences over {n} ISO 8608 road realisations (paired, all tyres on the "
+                 "same roads)")
+    fig.tight_layout()
+    save(fig, path)
+
+
+def attribution_bars(table, path):
+    """Contribution of each property group to each difference, as grouped horizontal bars.
+
+    One panel per sprung mass; per quantity one bar per group and the
+    remainder (percentage points of the conventional average; they add up to
+    the total difference, marked by a black diamond). Ill-conditioned rows
+    (see :func:`runflat.studies.attribution_table`) are hatched.
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        :func:`runflat.studies.attribution_table`.
+    path : str or Path
+        Output image.
+    """
+    plt = style()
+    masses = list(dict.fromkeys(float(m) for m in table["sprung_mass_kg"]))
+    quantities = list(dict.fromkeys(table["quantity"]))
+    comps = list(dict.fromkeys(table["component"]))
+    fig, axes = plt.subplots(1, len(masses), figsize=(4.6 * len(masses) + 1.6,
+                                                      0.75 * len(quantities) + 1.4),
+                             squeeze=False, sharey=True)
+    y = np.arange(len(quantities))[::-1].astype(float)
+    h = 0.8 / len(comps)
+    for ax, m in zip(axes[0], masses):
+        t = table[np.isclose(table["sprung_mass_kg"].astype(float), m)]
+        for j, comp in enumerate(comps):
+            rows = t[t["component"] == comp].set_index("quantity").loc[quantities]
+            off = 0.4 - (j + 0.5) * h
+            bars = ax.barh(y + off, rows["contribution_pct"].to_numpy(dtype=float), height=h,
+                           color=_GROUP_COLOURS.get(comp, f"C{j + 3}"),
+                           label=comp.replace("_", " "))
+            for bar, ill in zip(bars, rows["ill_conditioned"].to_numpy(dtype=bool)):
+                if ill:
+                    bar.set_hatch("///")
+                    bar.set_edgecolor("k")
+        tot = (t.drop_duplicates("quantity").set_index("quantity").loc[quantities,
+                                                                         "total_difference_pct"])
+        ax.plot(tot.to_numpy(dtype=float), y, "D", color="k", ms=4, label="total difference")
+        ax.axvline(0.0, color="k", lw=0.8)
+        ax.set_title(f"sprung mass {_fmt(m)} kg")
+        ax.set_xlabel("contribution [percentage points of the conv. average]")
+        ax.set_yticks(y)
+        ax.set_yticklabels(_labels(quantities))
+    axes[0, -1].legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=8)
+    fig.suptitle("One-at-a-time swaps: conventional tyres with one run-flat property group "
+                 "(hatched: shares ill-conditioned)")
+    fig.tight_layout()
+    save(fig, path)

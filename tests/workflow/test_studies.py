@@ -1,0 +1,149 @@
+"""The optional studies (issue 8) run end to end through the ordinary rules, on a tiny study.
+
+Two tyres (MP conventional, BT run-flat, both with footprint tables), the first 700 m
+of the measured road at 100 km/h, one sprung mass; the uncertainty study on N = 3
+realisations and the attribution study on, in a copy of the project. Checks the study
+tables against the numbers they are made of (the per-realisation differences, the main
+study's summary, the hybrid tyre files) and the REPORT.md sections.
+"""
+
+import json
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+from wf_project import Project, assert_ok, small_config
+
+from runflat import studies as st
+
+N = 3
+QUANTITIES = ["rms_acc_cog", "comfort_index", "rms_dyn_load_front_N", "rms_dyn_load_rear_N",
+              "rms_acc_unsprung_front", "rms_acc_unsprung_rear"]
+
+
+def studies_config():
+    cfg = small_config()
+    mp, bt = cfg["tyres"]["MP"], cfg["tyres"]["BT"]
+    mp.pop("footprint_images", None)
+    mp["footprint"] = "data/footprint/MP.csv"
+    cfg["tyres"] = {"MP": mp, "BT": bt}
+    cfg["roads"] = {"1": cfg["roads"]["1"]}          # the 700 m cut, 100 km/h
+    cfg["grid"] = {"tyres": ["MP", "BT"], "roads": ["1"], "sprung_masses_kg": [520]}
+    cfg["studies"] = {"uncertainty": {"enabled": True, "realisations": N, "seed": 2006},
+                      "attribution": {"enabled": True}}
+    return cfg
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    p = Project(tmp_path_factory.mktemp("studies") / "proj", config=studies_config())
+    result = p.run()
+    assert_ok(result)
+    return p
+
+
+def _csv(p, rel):
+    return pd.read_csv(p.file(rel), dtype=str, keep_default_na=False)
+
+
+def test_realisations_are_roads_of_the_ordinary_rules(run):
+    base = pd.read_parquet(run.file("results/roads/road1.parquet"))
+    seen = []
+    for k in range(1, N + 1):
+        name = st.realisation_name("1", k)
+        r = pd.read_parquet(run.file(f"results/roads/road{name}.parquet"))
+        assert len(r) == len(base)
+        assert r["x_m"].iloc[-1] - r["x_m"].iloc[0] == pytest.approx(
+            base["x_m"].iloc[-1] - base["x_m"].iloc[0])
+        assert not np.allclose(r["z_m"], base["z_m"])
+        seen.append(r["z_m"].to_numpy())
+        for t in ("MP", "BT"):                      # every tyre on the same realisation
+            assert run.file(f"results/basic_curves/{t}_road{name}.parquet").exists()
+        m = pd.read_parquet(run.file(f"results/studies/uncertainty/metrics/u{k:02d}.parquet"))
+        assert sorted(m["tyre"]) == ["BT", "MP"] and set(m["road"]) == {name}
+    assert not np.allclose(seen[0], seen[1])
+    # each realisation matches the base road's fitted G_d(n0) (the analyse_roads value)
+    roads = pd.read_csv(run.file("results/studies/uncertainty/roads.csv"), dtype={"road": str})
+    target = float(pd.read_csv(run.file("results/roads/roads.csv"), dtype={"road": str})
+                   .set_index("road").loc["1", "Gd_n0_m3"])
+    assert len(roads) == N
+    np.testing.assert_allclose(roads["target_Gd_n0_m3"], target, rtol=1e-9)
+    np.testing.assert_allclose(roads["Gd_n0_m3"], target, rtol=0.5)
+
+
+def test_uncertainty_table_holds_mean_and_t_interval_of_the_realisations(run):
+    from scipy import stats
+
+    table = _csv(run, "results/studies/uncertainty/differences.csv")
+    summary = _csv(run, "results/tables/summary.csv").set_index("quantity")
+    per_k = pd.read_csv(run.file("results/studies/uncertainty/per_realisation.csv"))
+    assert list(table["quantity"]) == QUANTITIES
+    assert sorted(set(per_k["realisation"])) == list(range(1, N + 1))
+    for r in table.itertuples():
+        # the measured-road value is the main study's summary difference
+        assert r.measured_road_pct == summary.loc[r.quantity, "difference_pct"]
+        d = per_k.loc[per_k["quantity"] == r.quantity, "difference_pct"].to_numpy()
+        assert int(r.n) == N == d.size
+        lo, hi = stats.t.interval(0.95, N - 1, loc=d.mean(), scale=stats.sem(d))
+        assert float(r.mean_pct) == pytest.approx(d.mean(), abs=0.006)
+        assert float(r.ci_low_pct) == pytest.approx(lo, abs=0.006)
+        assert float(r.ci_high_pct) == pytest.approx(hi, abs=0.006)
+        assert int(r.n_positive) == int((d > 0).sum())
+    png = run.read("results/studies/uncertainty/intervals.png")
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_hybrid_tyres_swap_one_group(run):
+    mp = json.loads(run.read("results/tyres/MP.json"))
+    bt = json.loads(run.read("results/tyres/BT.json"))
+    for group, fields in st.PROPERTY_GROUPS.items():
+        code = st.derived_code("MP", group, "BT")
+        h = json.loads(run.read(f"results/tyres/{code}.json"))
+        assert h["code"] == code and h["run_flat"] is False
+        for f, v in h.items():
+            if f in ("code", "name", "run_flat"):
+                continue
+            assert v == (bt[f] if f in fields else mp[f]), f
+
+
+def test_attribution_table_shares(run):
+    table = _csv(run, "results/studies/attribution/attribution.csv")
+    summary = _csv(run, "results/tables/summary.csv").set_index("quantity")
+    assert list(dict.fromkeys(table["quantity"])) == QUANTITIES
+    assert list(table["component"][:4]) == ["stiffness", "enveloping", "unsprung_mass",
+                                            "remainder"]
+    for q, g in table.groupby("quantity"):
+        # the total is the summary's difference (one base, one donor)
+        assert set(g["total_difference_pct"]) == {summary.loc[q, "difference_pct"]}
+        contrib = g["contribution_pct"].astype(float)
+        assert contrib.sum() == pytest.approx(float(summary.loc[q, "difference_pct"]), abs=0.021)
+        if g["share"].iloc[0] != "":
+            assert g["share"].astype(float).sum() == pytest.approx(1.0, abs=0.0021)
+    # the shares come from the hybrids' own metrics
+    m = pd.read_parquet(run.file("results/studies/attribution/metrics.parquet"))
+    assert sorted(set(m["tyre"])) == sorted(st.derived_code("MP", g, "BT")
+                                            for g in st.PROPERTY_GROUPS)
+    main = pd.read_parquet(run.file("results/metrics.parquet")).set_index("tyre")
+    hyb = m.set_index("tyre")
+    q = "comfort_index"
+    stiff = hyb.loc[st.derived_code("MP", "stiffness", "BT"), q]
+    expect = (stiff - main.loc["MP", q]) / main.loc["MP", q] * 100
+    row = table[(table["quantity"] == q) & (table["component"] == "stiffness")]
+    assert float(row["contribution_pct"].iloc[0]) == pytest.approx(expect, abs=0.006)
+    assert run.read("results/studies/attribution/attribution.png")[:4] == b"\x89PNG"
+
+
+def test_report_has_the_study_sections(run):
+    text = run.file("results/REPORT.md").read_text()
+    assert "## Uncertainty: the differences on other roads of the same quality" in text
+    assert "## Attribution: which tyre property drives each difference" in text
+    assert text.index("## Uncertainty") < text.index("## Attribution") < text.index("## Files")
+    table = _csv(run, "results/studies/uncertainty/differences.csv").set_index("quantity")
+    ci = table.loc["comfort_index"]
+    signed = [v if v.startswith("-") else "+" + v for v in (ci.ci_low_pct, ci.ci_high_pct)]
+    assert f"{signed[0]} … {signed[1]}" in text
+    assert f"by {N} independent ISO 8608" in text
+    assert "(studies/uncertainty/differences.md)" in text
+    assert "(studies/attribution/attribution.md)" in text
+    assert not math.isnan(float(ci.mean_pct))

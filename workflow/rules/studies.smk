@@ -1,0 +1,264 @@
+# Optional studies (issue 8; config `studies`, runflat.studies), off in the shipped run.
+#   uncertainty  the grid repeated on N independent ISO 8608 realisations of every study road,
+#                each at its road's fitted G_d(n0), length, spacing and speeds. Realisation k
+#                of road "1" is just the road "1u07" for the ordinary prepare_road ->
+#                basic_curve -> simulate rules; every tyre drives the same realisations
+#                (paired). One analyse_runs job per realisation, then the mean and confidence
+#                interval of every summary difference over the realisations.
+#   attribution  hybrid tyres "MP-stiffness-BT" (a conventional tyre with one property group of
+#                a run-flat tyre) written by study_derived_tyre are ordinary tyres for
+#                basic_curve -> simulate -> analyse_runs; then the share of each group in
+#                every difference.
+# Outputs under results/studies/; with a study enabled its outputs join FINAL and its tables
+# join make_report (REPORT.md gets a section). Included before analyse.smk for that reason.
+from runflat import studies as _studies
+
+STUDIES = _studies.study_settings(config)
+UNCERTAINTY = STUDIES["uncertainty"]
+ATTRIBUTION = STUDIES["attribution"]
+STUDY_REPORT_INPUTS = {}  # make_report input name -> table
+STUDY_REPORT_PARAMS = {}  # make_report params (only when a study is on: the default run is unchanged)
+STUDY_REPORT_FILES = {}  # REPORT.md link label -> path relative to results/
+UNC_DIR = "results/studies/uncertainty"
+ATT_DIR = "results/studies/attribution"
+_RUN_FLAT = {t: bool(config["tyres"][t]["run_flat"]) for t in TYRES}
+_RUN_ANALYSIS = dict(
+    welch_segment_s=config["analysis"]["welch_segment_s"],
+    comfort_band_Hz=config["analysis"]["comfort_band_Hz"],
+    psd_band_Hz=config["analysis"]["psd_plot_band_Hz"],
+    liftoff_warning_fraction=config["analysis"]["liftoff_warning_fraction"],
+)
+
+
+def _speeds(road):
+    return [float(v) for v in config["roads"][road]["speeds_kmh"]]
+
+
+def _study_grid(tyres, roads, masses, speeds):
+    """Grid points in the order of GRID: mass, road, speed, tyre (the analyse_runs `grid`)."""
+    return [dict(tyre=t, road=r, speed=fmt_num(v), mass=fmt_num(m))
+            for m in masses for r in roads for v in speeds[r] for t in tyres]
+
+
+def _run_files(grid):
+    return [f"results/runs/{g['mass']}kg/{g['tyre']}_road{g['road']}_{g['speed']}kmh.parquet"
+            for g in grid]
+
+
+# ------------------------------------------------------------------ uncertainty --------
+UNC_ROADS = UNCERTAINTY["roads"]
+UNC_MASSES = [float(m) for m in UNCERTAINTY["sprung_masses_kg"]]
+UNC_K = list(range(1, UNCERTAINTY["realisations"] + 1))
+UNC_LABELS = [f"{k:02d}" for k in UNC_K]  # file label of realisation k
+for _r in UNC_ROADS:
+    for _k in UNC_K:
+        _name = _studies.realisation_name(_r, _k)
+        if _name not in config["roads"]:  # a config road of that name wins (refused if enabled)
+            EXTRA_ROADS[_name] = _studies.realisation_block(
+                _r, _k, UNCERTAINTY["seed"], _speeds(_r),
+                waviness=config["road_analysis"]["waviness"],
+                band_cycles_per_m=config["road_analysis"]["band_cycles_per_m"],
+                welch_segment_m=config["road_analysis"]["welch_segment_m"])
+
+
+def _unc_roads(k):
+    return [_studies.realisation_name(r, k) for r in UNC_ROADS]
+
+
+def _unc_speeds(k):
+    return {_studies.realisation_name(r, k): _speeds(r) for r in UNC_ROADS}
+
+
+def _unc_grid(k):
+    return _study_grid(TYRES, _unc_roads(k), UNC_MASSES, _unc_speeds(k))
+
+
+rule study_realisation_metrics:
+    """Metrics of all runs on road realisation k (the analyse_runs script, the study's runs)."""
+    input:
+        runs=lambda w: _run_files(_unc_grid(int(w.k))),
+    output:
+        metrics=f"{UNC_DIR}/metrics/u{{k}}.parquet",
+        metrics_csv=f"{UNC_DIR}/metrics/u{{k}}.csv",
+        psd=temp(f"{UNC_DIR}/metrics/u{{k}}_psd.parquet"),
+    wildcard_constraints:
+        k="[0-9]+",
+    params:
+        tyres=TYRES,
+        roads=lambda w: _unc_roads(int(w.k)),
+        speeds_kmh=lambda w: _unc_speeds(int(w.k)),
+        masses=UNC_MASSES,
+        run_flat=_RUN_FLAT,
+        grid=lambda w: _unc_grid(int(w.k)),
+        **_RUN_ANALYSIS,
+    log:
+        "results/logs/study_realisation_metrics/u{k}.log",
+    benchmark:
+        "results/benchmarks/study_realisation_metrics/u{k}.tsv"
+    conda:
+        "../envs/runflat.yaml"
+    script:
+        "../../scripts/analyse_runs.py"
+
+
+_UNC_ROAD_NAMES = UNC_ROADS + [_studies.realisation_name(r, k) for r in UNC_ROADS for k in UNC_K]
+
+
+rule study_uncertainty:
+    """Mean and confidence interval of every summary difference over the realisations."""
+    input:
+        metrics=expand(f"{UNC_DIR}/metrics/u{{k}}.parquet", k=UNC_LABELS),
+        measured="results/metrics.parquet",
+        roads=[f"results/roads/road{r}.parquet" for r in _UNC_ROAD_NAMES],
+    output:
+        table=report(f"{UNC_DIR}/differences.csv", caption="../report/study_uncertainty.rst",
+                     category="4 Studies", subcategory="Uncertainty",
+                     labels={"table": "differences over road realisations"}),
+        markdown=f"{UNC_DIR}/differences.md",
+        realisations=f"{UNC_DIR}/per_realisation.csv",
+        roads=report(f"{UNC_DIR}/roads.csv", caption="../report/study_uncertainty_roads.rst",
+                     category="4 Studies", subcategory="Uncertainty",
+                     labels={"table": "road realisations"}),
+        figure=report(f"{UNC_DIR}/intervals.png",
+                      caption="../report/study_uncertainty_figure.rst", category="4 Studies",
+                      subcategory="Uncertainty", labels={"figure": "difference intervals"}),
+    params:
+        tyres=TYRES,
+        run_flat=_RUN_FLAT,
+        roads=UNC_ROADS,
+        speeds_kmh={r: _speeds(r) for r in UNC_ROADS},
+        masses=UNC_MASSES,
+        realisations=UNC_K,
+        road_names=_UNC_ROAD_NAMES,
+        confidence=UNCERTAINTY["confidence"],
+        band=config["road_analysis"]["band_cycles_per_m"],
+        waviness=config["road_analysis"]["waviness"],
+        welch_segment_m=config["road_analysis"]["welch_segment_m"],
+    log:
+        "results/logs/study_uncertainty/all.log",
+    benchmark:
+        "results/benchmarks/study_uncertainty/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
+    script:
+        "../../scripts/study_uncertainty.py"
+
+
+if UNCERTAINTY["enabled"]:
+    FINAL += [f"{UNC_DIR}/{f}" for f in ("differences.csv", "differences.md",
+                                          "per_realisation.csv", "roads.csv", "intervals.png")]
+    STUDY_REPORT_INPUTS.update(uncertainty=f"{UNC_DIR}/differences.csv",
+                               uncertainty_roads=f"{UNC_DIR}/roads.csv")
+    STUDY_REPORT_PARAMS.setdefault("studies", {})["uncertainty"] = dict(
+        realisations=len(UNC_K), roads=UNC_ROADS, confidence=UNCERTAINTY["confidence"])
+    STUDY_REPORT_FILES.update({
+        "Uncertainty over road realisations": "studies/uncertainty/differences.md",
+        "Uncertainty intervals": "studies/uncertainty/intervals.png",
+    })
+
+
+# ------------------------------------------------------------------ attribution --------
+ATT_DERIVED = [_studies.derived_code(b, g, d) for b in ATTRIBUTION["bases"]
+               for d in ATTRIBUTION["donors"] for g in ATTRIBUTION["groups"]]
+ATT_GRID = _study_grid(ATT_DERIVED, ROADS, [float(m) for m in MASSES],
+                       {r: _speeds(r) for r in ROADS})
+
+
+def _derived_group(w):
+    parsed = _studies.parse_derived_code(f"{w.base}-{w.tag}-{w.donor}")
+    if parsed is None:
+        raise ValueError(f"results/tyres/{w.base}-{w.tag}-{w.donor}.json: '{w.tag}' is no "
+                         f"property group tag (known: {', '.join(_studies.GROUP_TAGS.values())})")
+    return parsed[1]
+
+
+rule study_derived_tyre:
+    """A conventional tyre with one property group of a run-flat tyre, as an ordinary tyre file."""
+    input:
+        base="results/tyres/{base}.json",
+        donor="results/tyres/{donor}.json",
+    output:
+        "results/tyres/{base}-{tag}-{donor}.json",
+    wildcard_constraints:
+        base="[A-Za-z][A-Za-z0-9]*",
+        tag="[a-z]+",
+        donor="[A-Za-z][A-Za-z0-9]*",
+    params:
+        group=_derived_group,
+    log:
+        "results/logs/study_derived_tyre/{base}-{tag}-{donor}.log",
+    benchmark:
+        "results/benchmarks/study_derived_tyre/{base}-{tag}-{donor}.tsv"
+    conda:
+        "../envs/runflat.yaml"
+    script:
+        "../../scripts/study_derived_tyre.py"
+
+
+rule study_attribution_metrics:
+    """Metrics of all runs of the hybrid tyres (the analyse_runs script, the study's runs)."""
+    input:
+        runs=_run_files(ATT_GRID),
+    output:
+        metrics=f"{ATT_DIR}/metrics.parquet",
+        metrics_csv=f"{ATT_DIR}/metrics.csv",
+        psd=temp(f"{ATT_DIR}/psd.parquet"),
+    params:
+        tyres=ATT_DERIVED,
+        roads=ROADS,
+        speeds_kmh={r: _speeds(r) for r in ROADS},
+        masses=[float(m) for m in MASSES],
+        run_flat={t: False for t in ATT_DERIVED},  # a conventional tyre with one RFT property
+        grid=ATT_GRID,
+        **_RUN_ANALYSIS,
+    log:
+        "results/logs/study_attribution_metrics/all.log",
+    benchmark:
+        "results/benchmarks/study_attribution_metrics/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
+    script:
+        "../../scripts/analyse_runs.py"
+
+
+rule study_attribution:
+    """Share of each property group in every run-flat/conventional difference."""
+    input:
+        derived=f"{ATT_DIR}/metrics.parquet",
+        measured="results/metrics.parquet",
+    output:
+        table=report(f"{ATT_DIR}/attribution.csv", caption="../report/study_attribution.rst",
+                     category="4 Studies", subcategory="Attribution",
+                     labels={"table": "attribution to property groups"}),
+        markdown=f"{ATT_DIR}/attribution.md",
+        figure=report(f"{ATT_DIR}/attribution.png",
+                      caption="../report/study_attribution_figure.rst", category="4 Studies",
+                      subcategory="Attribution", labels={"figure": "attribution"}),
+    params:
+        bases=ATTRIBUTION["bases"],
+        donors=ATTRIBUTION["donors"],
+        groups=ATTRIBUTION["groups"],
+        derived=ATT_DERIVED,
+        roads=ROADS,
+        speeds_kmh={r: _speeds(r) for r in ROADS},
+        masses=[float(m) for m in MASSES],
+    log:
+        "results/logs/study_attribution/all.log",
+    benchmark:
+        "results/benchmarks/study_attribution/all.tsv"
+    conda:
+        "../envs/runflat.yaml"
+    script:
+        "../../scripts/study_attribution.py"
+
+
+if ATTRIBUTION["enabled"]:
+    FINAL += [f"{ATT_DIR}/{f}" for f in ("attribution.csv", "attribution.md", "attribution.png",
+                                          "metrics.parquet", "metrics.csv")]
+    STUDY_REPORT_INPUTS.update(attribution=f"{ATT_DIR}/attribution.csv")
+    STUDY_REPORT_PARAMS.setdefault("studies", {})["attribution"] = dict(
+        bases=ATTRIBUTION["bases"], donors=ATTRIBUTION["donors"])
+    STUDY_REPORT_FILES.update({
+        "Attribution to tyre properties": "studies/attribution/attribution.md",
+        "Attribution bar chart": "studies/attribution/attribution.png",
+    })
