@@ -3,6 +3,10 @@
 ``setup(snakemake)`` sends log records to the rule's log file and to stderr,
 and turns an uncaught exception into one clear ``ERROR:`` line (bad input) or
 a logged traceback (a bug), exiting non-zero either way.
+``read_columns`` / ``write_columns`` move numeric Parquet columns without
+pandas (every job is a fresh process; ``import pandas`` costs ~0.5 s).
+``mock_snakemake(rule, **wildcards)`` builds a job's ``snakemake`` object
+from the Snakefile, so a script also runs outside Snakemake (debugging).
 """
 
 import logging
@@ -38,6 +42,97 @@ def setup(snakemake):
 
     sys.excepthook = hook
     return log
+
+
+def read_columns(path, columns):
+    """Columns of a Parquet file as numpy arrays, without pandas or pyarrow's dataset layer.
+
+    ``pq.read_table`` imports ``pyarrow.dataset`` (~0.5 s) and pyarrow's
+    ``to_numpy`` imports pandas (~0.3-0.5 s); ``ParquetFile.read`` and the
+    column buffers need neither. Values are exactly those stored.
+
+    Parameters
+    ----------
+    path : str or Path
+        Parquet file.
+    columns : sequence of str
+        Columns to read.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        One writable array per column, in file order of ``columns``.
+
+    Raises
+    ------
+    InputError
+        If a column is missing (the columns found are named).
+    """
+    import pyarrow.parquet as pq
+
+    from runflat.io import InputError
+
+    with pq.ParquetFile(path) as f:
+        names = f.schema_arrow.names
+        for c in columns:
+            if c not in names:
+                raise InputError(path, c, f"required column missing (found {names})")
+        table = f.read(columns=list(columns))
+    return {c: _to_numpy(table.column(c)) for c in columns}
+
+
+# pyarrow type name -> numpy dtype of the fixed-width types read from their buffer
+_BUFFER_DTYPES = {"double": "<f8", "float": "<f4", "int64": "<i8", "int32": "<i4",
+                  "int16": "<i2", "int8": "i1", "uint64": "<u8", "uint32": "<u4",
+                  "uint16": "<u2", "uint8": "u1"}
+
+
+def _to_numpy(column):
+    """A pyarrow ChunkedArray as a numpy array (a copy), pandas-free for plain numeric data."""
+    import numpy as np
+
+    dtype = _BUFFER_DTYPES.get(str(column.type))
+    if dtype is None or column.null_count:  # bool, strings, nulls: pyarrow's own conversion
+        return column.to_numpy()
+    parts = [np.frombuffer(a.buffers()[1], dtype=dtype, count=len(a), offset=a.offset
+                           * np.dtype(dtype).itemsize) for a in column.chunks]
+    if not parts:
+        return np.empty(0, dtype=dtype)
+    return np.concatenate(parts) if len(parts) > 1 else parts[0].copy()
+
+
+def write_columns(columns, path):
+    """Write numeric numpy columns as Parquet atomically, without pandas.
+
+    Data, Arrow schema and Parquet encoding equal those of
+    ``runflat.io.write_parquet`` of the same frame (pyarrow's default
+    writer); only pandas' informational schema metadata (key ``pandas``) is
+    absent, which changes nothing that pandas or pyarrow read back.
+
+    Parameters
+    ----------
+    columns : dict of str to array_like
+        Column name -> 1-D numeric array (no bool), in column order.
+    path : str or Path
+        Output file.
+    """
+    import numpy as np
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    from runflat.io import atomic_path
+
+    arrays = []
+    for name, v in columns.items():
+        v = np.ascontiguousarray(v)
+        if v.ndim != 1 or v.dtype.kind not in "fiu":
+            raise ValueError(f"column {name}: need a 1-D numeric array, got {v.dtype} {v.shape}")
+        # from the buffer: pa.array(numpy) would import pandas (pyarrow's optional integration)
+        arrays.append(pa.Array.from_buffers(pa.from_numpy_dtype(v.dtype), len(v),
+                                            [None, pa.py_buffer(v)]))
+    table = pa.Table.from_arrays(arrays, names=list(columns))
+    with atomic_path(path) as tmp:
+        pq.write_table(table, tmp)
 
 
 def mock_snakemake(rulename, root_dir=None, configfiles=None, **wildcards):

@@ -1,5 +1,10 @@
 """Simulate one grid point: the half-vehicle with one tyre over one basic curve at one speed."""
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("simulate", tyre="MP", road="1", speed="100", mass="520")
+
+from _helpers import read_columns, setup  # noqa: E402
 
 log = setup(snakemake)
 
@@ -7,14 +12,15 @@ import sys  # noqa: E402
 import time  # noqa: E402
 
 # Start-up matters: this runs once per grid point. The kernel needs no BLAS, but numba
-# imports scipy's (0.3 s) on first use unless told it is absent.
+# imports scipy's (0.3 s) on first use unless told it is absent. No pandas either: the
+# basic curve is read and the run written through pyarrow buffers (pandas costs 0.4 s).
 sys.modules.setdefault("scipy.linalg.cython_blas", None)
 
 import numpy as np  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
 
 from runflat import simulate  # noqa: E402
-from runflat.io import InputError, atomic_path  # noqa: E402
+from runflat.io import atomic_path  # noqa: E402
 from runflat.tyre import load_tyre  # noqa: E402
 from runflat.vehicle import HalfCar  # noqa: E402
 
@@ -23,14 +29,9 @@ label = f"grid point tyre={p.tyre} road={p.road} speed={p.speed_kmh:g} km/h mass
 sim = p.simulation
 
 tyre = load_tyre(snakemake.input.tyre)
-path = snakemake.input.basic_curve
-names = pq.read_schema(path).names
-for col in ("x_m", "basic_m"):
-    if col not in names:
-        raise InputError(path, col, f"required column missing (found {names})")
-table = pq.ParquetFile(path).read(columns=["x_m", "basic_m"])  # (read_table imports datasets)
-x = table.column("x_m").to_numpy().astype(np.float64)
-B = table.column("basic_m").to_numpy().astype(np.float64)
+curve = read_columns(snakemake.input.basic_curve, ["x_m", "basic_m"])
+x = curve["x_m"].astype(np.float64)
+B = curve["basic_m"].astype(np.float64)
 
 car = HalfCar.for_tyre(dict(p.vehicle), p.mass_kg, tyre)
 t0 = time.perf_counter()

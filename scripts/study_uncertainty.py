@@ -13,7 +13,7 @@ import pandas as pd  # noqa: E402
 from runflat import io, road  # noqa: E402
 from runflat import studies as st  # noqa: E402
 from runflat.plots import studies as figs  # noqa: E402
-from runflat.tables import conditions_from_roads  # noqa: E402
+from runflat.tables import conditions_from_roads, fmt_num, fmt_value  # noqa: E402
 
 p, inp, out = snakemake.params, snakemake.input, snakemake.output
 run_flat = dict(p.run_flat)
@@ -58,7 +58,9 @@ log.info("realisations: fitted/target G_d(n0) from %.3f to %.3f (mean %.3f)", ra
 io.write_csv(st.uncertainty_csv(table), out.table)
 io.write_text(st.uncertainty_markdown(table, len(p.realisations), roads, float(p.confidence)),
               out.markdown)
-io.write_csv(per_k, out.realisations, float_format="%.6f")
+io.write_csv(per_k.assign(sprung_mass_kg=[fmt_num(m) for m in per_k["sprung_mass_kg"]],
+                          difference_pct=[fmt_value(v, 6) for v in per_k["difference_pct"]]),
+             out.realisations)
 io.write_csv(roads_table, out.roads)
 figs.uncertainty_intervals(table, per_k, out.figure, confidence=float(p.confidence))
 for r in table.itertuples():

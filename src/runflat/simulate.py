@@ -855,9 +855,15 @@ def to_table(series, meta):
     the bool lift-off flags, ``meta`` as JSON under the metadata key ``runflat``."""
     import pyarrow as pa
 
+    # Arrays from the numpy buffers: pa.array(ndarray) would import pandas (~0.4 s per job).
     arrays = []
     for c in COLUMNS:
         v = np.asarray(series[c])
-        arrays.append(pa.array(v if v.dtype == bool else v.astype(np.float32)))
+        if v.dtype == bool:
+            bits = pa.py_buffer(np.packbits(v, bitorder="little"))
+            arrays.append(pa.Array.from_buffers(pa.bool_(), v.size, [None, bits]))
+        else:
+            v = np.ascontiguousarray(v, dtype=np.float32)
+            arrays.append(pa.Array.from_buffers(pa.float32(), v.size, [None, pa.py_buffer(v)]))
     table = pa.Table.from_arrays(arrays, names=list(COLUMNS))
     return table.replace_schema_metadata({"runflat": json.dumps(meta, sort_keys=True)})

@@ -749,11 +749,16 @@ def attribution_csv(table):
     return out.astype(str)
 
 
-def _share_cell(contribution, share):
+def _share_cell(contribution, share, unit=""):
     from runflat.tables import fmt_value
 
     s = fmt_value(100 * share, 0, missing="–") if np.isfinite(share) else "–"
-    return f"{_signed(contribution)} ({s} %)"
+    return f"{_signed(contribution)}{unit} ({s} %)"
+
+
+def _true(v):
+    """A flag as a bool, also when read back from the CSV (``"true"``/``"false"``)."""
+    return v.strip().lower() == "true" if isinstance(v, str) else bool(v)
 
 
 def _attribution_rows(table):
@@ -764,7 +769,7 @@ def _attribution_rows(table):
     for (q, m), g in table.groupby(["quantity", "sprung_mass_kg"], sort=False):
         g = g.set_index("component")
         first = g.iloc[0]
-        ill = bool(first["ill_conditioned"])
+        ill = _true(first["ill_conditioned"])
         rows.append([str(first["table"]), _label(q), fmt_num(m),
                      _signed(first["total_difference_pct"])]
                     + [_share_cell(g.loc[c, "contribution_pct"], g.loc[c, "share"]) for c in comps]
@@ -785,7 +790,8 @@ def attribution_markdown(table, bases, donors):
     pairs = len(bases) * len(donors)
     return ("# Attribution — which tyre property drives each difference\n\n"
             f"Hybrid tyres: each conventional tyre ({', '.join(bases)}) with one property group "
-            f"of each run-flat tyre ({', '.join(donors)}), {pairs} pairs. Per group: the "
+            f"of each run-flat tyre ({', '.join(donors)}), {pairs} pair{'s' * (pairs != 1)}. "
+            "Per group: the "
             "difference it makes on its own, mean over the pairs, in percentage points of the "
             "conventional average (in brackets: its share of the total difference); remainder "
             "= total − sum of the groups (interaction of the groups). Groups: stiffness = k1, "
@@ -838,7 +844,7 @@ def uncertainty_section(table, n_realisations, roads, confidence=0.95, realisati
     all_same = [r for r in table.itertuples() if r.n_positive in (0, r.n)]
 
     def name(r):
-        return f"{_label(r.quantity).lower()} at {fmt_num(r.sprung_mass_kg)} kg"
+        return f"{_label(r.quantity)} at {fmt_num(r.sprung_mass_kg)} kg"
 
     lines.append(f"- The {c} % confidence interval of the mean difference excludes zero for "
                  f"{len(excl)} of {len(table)} quantity/mass pairs"
@@ -853,8 +859,9 @@ def uncertainty_section(table, n_realisations, roads, confidence=0.95, realisati
                      "interval of a random road of the same G_d(n0) for: "
                      + "; ".join(f"{name(r)} ({_signed(r.measured_road_pct)} % vs "
                                  f"{_interval(r.pi_low_pct, r.pi_high_pct)} %)" for r in outside)
-                     + " — the measured road is not a typical ISO 8608 road there (its "
-                     "spectrum is not exactly the fitted power law).")
+                     + ". There the measured road is not a typical random road of its "
+                     "G_d(n0): the measured value is a property of that road (e.g. of where its "
+                     "spectrum departs from the fitted power law), not of its ISO class.")
     else:
         lines.append(f"- The measured road's differences all lie within the {c} % prediction "
                      "intervals of a random road of the same G_d(n0).")
@@ -891,7 +898,7 @@ def attribution_section(table, bases, donors):
         g = g.set_index("component")
         first = g.iloc[0]
         lead = f"- **{_label(q)}, {fmt_num(m)} kg** ({_signed(first['total_difference_pct'])} %):"
-        if bool(first["ill_conditioned"]):
+        if _true(first["ill_conditioned"]):
             parts = ", ".join(f"{c.replace('_', ' ')} {_signed(g.loc[c, 'contribution_pct'])}"
                               for c in groups)
             lines.append(f"{lead} shares ill-conditioned (the groups largely cancel or the "
@@ -899,11 +906,13 @@ def attribution_section(table, bases, donors):
                          "percentage points.")
             continue
         top = max(groups, key=lambda c: abs(g.loc[c, "share"]))
-        lines.append(f"{lead} mostly {top.replace('_', ' ')} "
-                     f"({_share_cell(g.loc[top, 'contribution_pct'], g.loc[top, 'share'])})"
-                     "; " + ", ".join(f"{c.replace('_', ' ')} "
-                                      f"{_share_cell(g.loc[c, 'contribution_pct'], g.loc[c, 'share'])}"
-                                      for c in groups + [REMAINDER] if c != top) + ".")
+
+        def cell(c):
+            return _share_cell(g.loc[c, "contribution_pct"], g.loc[c, "share"], " pp")
+
+        lines.append(f"{lead} mostly the {top.replace('_', ' ')}, {cell(top)}; "
+                     + ", ".join(f"{c.replace('_', ' ')} {cell(c)}"
+                                 for c in groups + [REMAINDER] if c != top) + ".")
     comps, rows = _attribution_rows(table)
     header = (["Table", "Quantity", "Mass [kg]", "Difference [%]"]
               + [c.replace("_", " ") + " [pp (share)]" for c in comps] + ["Ill-conditioned"])

@@ -28,55 +28,35 @@ _RUN_ANALYSIS = dict(
     psd_band_Hz=config["analysis"]["psd_plot_band_Hz"],
     liftoff_warning_fraction=config["analysis"]["liftoff_warning_fraction"],
 )
-
-
-def _speeds(road):
-    return [float(v) for v in config["roads"][road]["speeds_kmh"]]
-
-
-def _study_grid(tyres, roads, masses, speeds):
-    """Grid points in the order of GRID: mass, road, speed, tyre (the analyse_runs `grid`)."""
-    return [dict(tyre=t, road=r, speed=fmt_num(v), mass=fmt_num(m))
-            for m in masses for r in roads for v in speeds[r] for t in tyres]
-
-
-def _run_files(grid):
-    return [f"results/runs/{g['mass']}kg/{g['tyre']}_road{g['road']}_{g['speed']}kmh.parquet"
-            for g in grid]
-
+_SPEEDS = {r: [float(v) for v in b["speeds_kmh"]] for r, b in config["roads"].items()}
+_RUN_FILE = "results/runs/{mass}kg/{tyre}_road{road}_{speed}kmh.parquet"  # as simulate writes
 
 # ------------------------------------------------------------------ uncertainty --------
 UNC_ROADS = UNCERTAINTY["roads"]
 UNC_MASSES = [float(m) for m in UNCERTAINTY["sprung_masses_kg"]]
 UNC_K = list(range(1, UNCERTAINTY["realisations"] + 1))
 UNC_LABELS = [f"{k:02d}" for k in UNC_K]  # file label of realisation k
-for _r in UNC_ROADS:
-    for _k in UNC_K:
-        _name = _studies.realisation_name(_r, _k)
+UNC_REALISATIONS = {}  # label -> roads, speeds, grid (in GRID order) and run files of realisation k
+for _k, _label in zip(UNC_K, UNC_LABELS):
+    _names = {r: _studies.realisation_name(r, _k) for r in UNC_ROADS}
+    for _r, _name in _names.items():
         if _name not in config["roads"]:  # a config road of that name wins (refused if enabled)
             EXTRA_ROADS[_name] = _studies.realisation_block(
-                _r, _k, UNCERTAINTY["seed"], _speeds(_r),
+                _r, _k, UNCERTAINTY["seed"], _SPEEDS[_r],
                 waviness=config["road_analysis"]["waviness"],
                 band_cycles_per_m=config["road_analysis"]["band_cycles_per_m"],
                 welch_segment_m=config["road_analysis"]["welch_segment_m"])
-
-
-def _unc_roads(k):
-    return [_studies.realisation_name(r, k) for r in UNC_ROADS]
-
-
-def _unc_speeds(k):
-    return {_studies.realisation_name(r, k): _speeds(r) for r in UNC_ROADS}
-
-
-def _unc_grid(k):
-    return _study_grid(TYRES, _unc_roads(k), UNC_MASSES, _unc_speeds(k))
+    _grid = [dict(tyre=t, road=_names[r], speed=fmt_num(v), mass=fmt_num(m))
+             for m in UNC_MASSES for r in UNC_ROADS for v in _SPEEDS[r] for t in TYRES]
+    UNC_REALISATIONS[_label] = dict(
+        roads=list(_names.values()), speeds_kmh={_names[r]: _SPEEDS[r] for r in UNC_ROADS},
+        grid=_grid, runs=[_RUN_FILE.format(**g) for g in _grid])
 
 
 rule study_realisation_metrics:
     """Metrics of all runs on road realisation k (the analyse_runs script, the study's runs)."""
     input:
-        runs=lambda w: _run_files(_unc_grid(int(w.k))),
+        runs=lambda w: UNC_REALISATIONS[w.k]["runs"],
     output:
         metrics=f"{UNC_DIR}/metrics/u{{k}}.parquet",
         metrics_csv=f"{UNC_DIR}/metrics/u{{k}}.csv",
@@ -85,11 +65,11 @@ rule study_realisation_metrics:
         k="[0-9]+",
     params:
         tyres=TYRES,
-        roads=lambda w: _unc_roads(int(w.k)),
-        speeds_kmh=lambda w: _unc_speeds(int(w.k)),
+        roads=lambda w: UNC_REALISATIONS[w.k]["roads"],
+        speeds_kmh=lambda w: UNC_REALISATIONS[w.k]["speeds_kmh"],
         masses=UNC_MASSES,
         run_flat=_RUN_FLAT,
-        grid=lambda w: _unc_grid(int(w.k)),
+        grid=lambda w: UNC_REALISATIONS[w.k]["grid"],
         **_RUN_ANALYSIS,
     log:
         "results/logs/study_realisation_metrics/u{k}.log",
@@ -126,7 +106,7 @@ rule study_uncertainty:
         tyres=TYRES,
         run_flat=_RUN_FLAT,
         roads=UNC_ROADS,
-        speeds_kmh={r: _speeds(r) for r in UNC_ROADS},
+        speeds_kmh={r: _SPEEDS[r] for r in UNC_ROADS},
         masses=UNC_MASSES,
         realisations=UNC_K,
         road_names=_UNC_ROAD_NAMES,
@@ -160,16 +140,10 @@ if UNCERTAINTY["enabled"]:
 # ------------------------------------------------------------------ attribution --------
 ATT_DERIVED = [_studies.derived_code(b, g, d) for b in ATTRIBUTION["bases"]
                for d in ATTRIBUTION["donors"] for g in ATTRIBUTION["groups"]]
-ATT_GRID = _study_grid(ATT_DERIVED, ROADS, [float(m) for m in MASSES],
-                       {r: _speeds(r) for r in ROADS})
-
-
-def _derived_group(w):
-    parsed = _studies.parse_derived_code(f"{w.base}-{w.tag}-{w.donor}")
-    if parsed is None:
-        raise ValueError(f"results/tyres/{w.base}-{w.tag}-{w.donor}.json: '{w.tag}' is no "
-                         f"property group tag (known: {', '.join(_studies.GROUP_TAGS.values())})")
-    return parsed[1]
+ATT_GRID = [dict(tyre=t, road=r, speed=fmt_num(v), mass=fmt_num(m))
+            for m in MASSES for r in ROADS for v in _SPEEDS[r] for t in ATT_DERIVED]
+# property group of a hybrid code's tag: "stiffness", "enveloping", "mass" -> "unsprung_mass"
+_TAG_GROUP = {tag: group for group, tag in _studies.GROUP_TAGS.items()}
 
 
 rule study_derived_tyre:
@@ -181,10 +155,10 @@ rule study_derived_tyre:
         "results/tyres/{base}-{tag}-{donor}.json",
     wildcard_constraints:
         base="[A-Za-z][A-Za-z0-9]*",
-        tag="[a-z]+",
+        tag="|".join(_studies.GROUP_TAGS.values()),
         donor="[A-Za-z][A-Za-z0-9]*",
     params:
-        group=_derived_group,
+        group=lambda w: _TAG_GROUP[w.tag],
     log:
         "results/logs/study_derived_tyre/{base}-{tag}-{donor}.log",
     benchmark:
@@ -198,7 +172,7 @@ rule study_derived_tyre:
 rule study_attribution_metrics:
     """Metrics of all runs of the hybrid tyres (the analyse_runs script, the study's runs)."""
     input:
-        runs=_run_files(ATT_GRID),
+        runs=[_RUN_FILE.format(**g) for g in ATT_GRID],
     output:
         metrics=f"{ATT_DIR}/metrics.parquet",
         metrics_csv=f"{ATT_DIR}/metrics.csv",
@@ -206,7 +180,7 @@ rule study_attribution_metrics:
     params:
         tyres=ATT_DERIVED,
         roads=ROADS,
-        speeds_kmh={r: _speeds(r) for r in ROADS},
+        speeds_kmh={r: _SPEEDS[r] for r in ROADS},
         masses=[float(m) for m in MASSES],
         run_flat={t: False for t in ATT_DERIVED},  # a conventional tyre with one RFT property
         grid=ATT_GRID,
@@ -240,7 +214,7 @@ rule study_attribution:
         groups=ATTRIBUTION["groups"],
         derived=ATT_DERIVED,
         roads=ROADS,
-        speeds_kmh={r: _speeds(r) for r in ROADS},
+        speeds_kmh={r: _SPEEDS[r] for r in ROADS},
         masses=[float(m) for m in MASSES],
     log:
         "results/logs/study_attribution/all.log",

@@ -13,12 +13,19 @@ _GROUP_COLOURS = {"stiffness": "C0", "enveloping": "C2", "unsprung_mass": "C1",
                   "remainder": "0.6"}
 
 
-def _labels(columns):
-    from runflat.tables import QUANTITIES
+#: Short row labels: Appendix-5 table number and quantity
+_SHORT = {
+    "rms_acc_cog": "T1 body acceleration (c.o.g.)",
+    "comfort_index": "T2 comfort index",
+    "rms_dyn_load_front_N": "T3 dyn. wheel load, front",
+    "rms_dyn_load_rear_N": "T3 dyn. wheel load, rear",
+    "rms_acc_unsprung_front": "T4 unsprung acc., front",
+    "rms_acc_unsprung_rear": "T4 unsprung acc., rear",
+}
 
-    names = {q.column: (f"T{q.table} " + q.title.split(" (")[0].replace("RMS ", "")
-                        + (f", {q.part}" if q.part else "")) for q in QUANTITIES}
-    return [names.get(c, c) for c in columns]
+
+def _labels(columns):
+    return [_SHORT.get(c, c) for c in columns]
 
 
 def _fmt(v):
@@ -29,10 +36,11 @@ def _fmt(v):
 def uncertainty_intervals(table, per_realisation, path, confidence=0.95):
     """Mean difference with its confidence and prediction intervals, per quantity and mass.
 
-    One panel per sprung mass; per quantity a row with the single
-    realisations (grey dots), the prediction interval (thin bar), the
-    confidence interval of the mean (thick bar), the mean (dot) and the
-    measured road's value (red cross).
+    One small panel per quantity (rows) and sprung mass (columns), each with
+    its own % axis (the intervals are narrow against the spread between
+    quantities): the single realisations (grey dots), the prediction interval
+    (thin bar), the confidence interval of the mean (thick bar), the mean
+    (dot) and the measured road's value (red cross); zero marked when in range.
 
     Parameters
     ----------
@@ -49,37 +57,47 @@ def uncertainty_intervals(table, per_realisation, path, confidence=0.95):
     masses = list(dict.fromkeys(float(m) for m in table["sprung_mass_kg"]))
     quantities = list(dict.fromkeys(table["quantity"]))
     c = f"{100 * confidence:g}"
-    fig, axes = plt.subplots(1, len(masses), figsize=(4.6 * len(masses) + 1.6, 0.55 * len(quantities) + 1.4),
-                             squeeze=False, sharey=True)
-    y = np.arange(len(quantities))[::-1]
-    for ax, m in zip(axes[0], masses):
+    fig, axes = plt.subplots(len(quantities), len(masses),
+                             figsize=(3.8 * len(masses) + 2.6, 0.62 * len(quantities) + 1.5),
+                             squeeze=False)
+    for j, m in enumerate(masses):
         t = table[np.isclose(table["sprung_mass_kg"].astype(float), m)].set_index("quantity")
         p = per_realisation[np.isclose(per_realisation["sprung_mass_kg"].astype(float), m)]
-        for yi, q in zip(y, quantities):
+        for i, q in enumerate(quantities):
+            ax = axes[i, j]
             r = t.loc[q]
             d = p.loc[p["quantity"] == q, "difference_pct"].to_numpy(dtype=float)
-            ax.plot(d, np.full(d.size, yi + 0.22), "o", ms=2.5, color="0.6", zorder=1,
-                    label="realisations" if yi == y[0] else None)
-            ax.plot([r["pi_low_pct"], r["pi_high_pct"]], [yi, yi], color="C0", lw=1.0, zorder=2,
-                    label=f"{c} % prediction interval" if yi == y[0] else None)
-            ax.plot([r["ci_low_pct"], r["ci_high_pct"]], [yi, yi], color="C0", lw=5.0,
-                    solid_capstyle="butt", alpha=0.6, zorder=3,
-                    label=f"{c} % CI of the mean" if yi == y[0] else None)
-            ax.plot([r["mean_pct"]], [yi], "o", color="C0", ms=4, zorder=4,
-                    label="mean" if yi == y[0] else None)
-            ax.plot([r["measured_road_pct"]], [yi], "x", color="C3", ms=7, mew=1.8, zorder=5,
-                    label="measured road" if yi == y[0] else None)
-        ax.axvline(0.0, color="k", lw=0.8)
-        ax.set_title(f"sprung mass {_fmt(m)} kg")
-        ax.set_xlabel("run-flat vs conventional, Total [%]")
-        ax.set_yticks(y)
-        ax.set_yticklabels(_labels(quantities))
-        ax.set_ylim(y.min() - 0.6, y.max() + 0.8)
+            first = i == 0 and j == 0
+            ax.plot(d, np.full(d.size, 0.35), "o", ms=2.5, color="0.55", zorder=1,
+                    label="realisations" if first else None)
+            ax.plot([r["pi_low_pct"], r["pi_high_pct"]], [0, 0], color="C0", lw=1.0, zorder=2,
+                    label=f"{c} % prediction interval" if first else None)
+            ax.plot([r["ci_low_pct"], r["ci_high_pct"]], [0, 0], color="C0", lw=6.0,
+                    solid_capstyle="butt", alpha=0.55, zorder=3,
+                    label=f"{c} % CI of the mean" if first else None)
+            ax.plot([r["mean_pct"]], [0], "o", color="C0", ms=4, zorder=4,
+                    label="mean" if first else None)
+            ax.plot([r["measured_road_pct"]], [0], "x", color="C3", ms=7, mew=1.8, zorder=5,
+                    label="measured road" if first else None)
+            vals = np.concatenate([d, [r["pi_low_pct"], r["pi_high_pct"], r["measured_road_pct"]]])
+            vals = vals[np.isfinite(vals)]
+            if vals.size and vals.min() <= 0.0 <= vals.max():
+                ax.axvline(0.0, color="k", lw=0.8)
+            ax.set_ylim(-0.6, 0.8)
+            ax.set_yticks([])
+            ax.grid(axis="y", visible=False)
+            ax.spines["left"].set_visible(False)
+            ax.tick_params(axis="x", labelsize=7)
+            if j == 0:
+                ax.set_ylabel(_SHORT.get(q, q), rotation=0, ha="right", va="center", fontsize=8)
+            if i == 0:
+                ax.set_title(f"sprung mass {_fmt(m)} kg")
+        axes[-1, j].set_xlabel("run-flat vs conventional, Total [%]")
     n = int(table["n"].max()) if len(table) else 0
-    axes[0, -1].legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=8)
-    fig.suptitle(f"Differences over {n} ISO 8608 road realisations (paired, all tyres on the "
+    fig.legend(loc="lower center", ncol=5, fontsize=8, bbox_to_anchor=(0.5, 0.0))
+    fig.suptitle(f"Differences over {n} ISO 8608 road realisations (paired: all tyres on the "
                  "same roads)")
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     save(fig, path)
 
 
@@ -102,7 +120,7 @@ def attribution_bars(table, path):
     masses = list(dict.fromkeys(float(m) for m in table["sprung_mass_kg"]))
     quantities = list(dict.fromkeys(table["quantity"]))
     comps = list(dict.fromkeys(table["component"]))
-    fig, axes = plt.subplots(1, len(masses), figsize=(4.6 * len(masses) + 1.6,
+    fig, axes = plt.subplots(1, len(masses), figsize=(4.4 * len(masses) + 3.0,
                                                       0.75 * len(quantities) + 1.4),
                              squeeze=False, sharey=True)
     y = np.arange(len(quantities))[::-1].astype(float)
@@ -124,11 +142,11 @@ def attribution_bars(table, path):
         ax.plot(tot.to_numpy(dtype=float), y, "D", color="k", ms=4, label="total difference")
         ax.axvline(0.0, color="k", lw=0.8)
         ax.set_title(f"sprung mass {_fmt(m)} kg")
-        ax.set_xlabel("contribution [percentage points of the conv. average]")
+        ax.set_xlabel("contribution [% points of the conv. average]")
         ax.set_yticks(y)
         ax.set_yticklabels(_labels(quantities))
     axes[0, -1].legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=8)
-    fig.suptitle("One-at-a-time swaps: conventional tyres with one run-flat property group "
+    fig.suptitle("Conventional tyres with one run-flat property group at a time "
                  "(hatched: shares ill-conditioned)")
     fig.tight_layout()
     save(fig, path)

@@ -6,4 +6,26 @@ executor: cluster-generic
 cluster-generic-submit-cmd: "workflow/profiles/local-cluster/submit.sh"
 jobs: 2
 latency-wait: 5
+# a local "queue" answers at once; the default (10 s between status checks) would make
+# the ~40 short jobs of a small study wait minutes
+seconds-between-status-checks: 1
 rerun-incomplete: true
+# Every submitted job is a fresh Snakemake process (~3 s before the rule starts), so short
+# jobs are bundled as one would on a real cluster: a tyre's identification chain, the
+# roads, three (tyre, road) basic curves with their simulations, the analysis.
+groups:
+  - fit_stiffness=identify
+  - fit_footprints=identify
+  - fit_contact_length=identify
+  - fit_tandem=identify
+  - tyre_parameters=identify
+  - prepare_road=roads
+  - analyse_roads=roads
+  - basic_curve=grid
+  - simulate=grid
+  - analyse_runs=results
+  - result_tables=results
+  - result_figures=results
+  - make_report=results
+group-components:
+  - grid=3

@@ -1,0 +1,263 @@
+"""Benchmark of the whole shipped study: ``snakemake -j2`` from a clean ``results/``.
+
+Runs the study N times (default 3) in a temporary copy of the project
+(``Snakefile``, ``config.yaml``, ``workflow/``, ``scripts/``, ``data/``; the
+package is installed editable, so ``src/`` is shared), never in the checkout:
+nothing of a user's ``results/`` or ``.snakemake/`` is touched. Before every
+run the copy's ``results/`` and ``.snakemake/`` are deleted (a *clean run*).
+
+The numba cache of the simulation kernel is kept in a directory of the copy
+(``NUMBA_CACHE_DIR``), not in ``src/runflat/__pycache__``: the first run starts
+with it empty (the *cold* run, reported on its own), the N timed runs after it
+find it filled (*warm*). ``--no-cold`` skips the cold run and uses the
+checkout's own cache as it is (its state is reported).
+
+Reported (stdout and ``--out``, default ``benchmarks/study_timing.md``):
+
+* wall time of every run, the median of the warm runs, the cold run;
+* where the time goes: per rule the number of jobs, the sum, mean and share
+  of the job times in ``results/benchmarks/<rule>/*.tsv`` (first column,
+  seconds; median over the warm runs);
+* CPU time of the whole run (user + system, all processes) and of
+  Snakemake's own process, and the load average before each run (other work on
+  the machine inflates the numbers: repeat when it is low).
+
+Exit status 1 if the median warm wall time is ``--limit`` (default 90 s) or
+more, 2 if a run fails.
+
+Usage::
+
+    .venv/bin/python benchmarks/bench_study.py [--runs 3] [--jobs 2] [--no-cold]
+        [--out benchmarks/study_timing.md] [--keep DIR] [--limit 90]
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import datetime as dt
+import os
+import platform
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+COPY = ("Snakefile", "config.yaml", "workflow", "scripts", "data")
+
+# Snakemake's own process: run it through this so that its CPU time can be told apart
+# from its jobs' (resource usage of the process itself, written when it exits).
+_SNAKEMAKE = """
+import resource, sys
+from snakemake.cli import main
+sys.argv = ["snakemake", *sys.argv[2:]]
+try:
+    main()
+finally:
+    r = resource.getrusage(resource.RUSAGE_SELF)
+    with open({out!r}, "w") as f:
+        f.write(f"{{r.ru_utime + r.ru_stime}}\\n")
+"""
+
+
+def copy_project(dest):
+    """Copy what a run needs into ``dest`` (caches and outputs left behind)."""
+    ignore = shutil.ignore_patterns("__pycache__", "*.pyc", ".snakemake", "results")
+    for name in COPY:
+        src = REPO / name
+        if src.is_dir():
+            shutil.copytree(src, dest / name, ignore=ignore)
+        else:
+            shutil.copy2(src, dest / name)
+
+
+def read_benchmarks(results):
+    """Per rule: list of job wall times [s] from ``results/benchmarks/<rule>/*.tsv``."""
+    out = {}
+    for f in sorted((results / "benchmarks").glob("*/*.tsv")):
+        with open(f, newline="") as fh:
+            rows = list(csv.reader(fh, delimiter="\t"))
+        out.setdefault(f.parent.name, []).extend(float(r[0]) for r in rows[1:] if r)
+    return out
+
+
+def numba_cache_state(cache_dir):
+    """Number of numba index files (``*.nbi``) under ``cache_dir``."""
+    return len(list(Path(cache_dir).rglob("*.nbi"))) if Path(cache_dir).exists() else 0
+
+
+def run_once(proj, jobs, env, extra):
+    """One clean run; return a dict of the measurements."""
+    for d in ("results", ".snakemake"):
+        shutil.rmtree(proj / d, ignore_errors=True)
+    own = proj / ".bench_snakemake_cpu"
+    own.unlink(missing_ok=True)
+    code = _SNAKEMAKE.format(out=str(own))
+    load = os.getloadavg()
+    before = os.times()
+    t0 = time.perf_counter()
+    proc = subprocess.run([sys.executable, "-c", code, "snakemake", "-j", str(jobs), "--quiet",
+                           "all", *extra], cwd=proj, env=env, capture_output=True, text=True)
+    wall = time.perf_counter() - t0
+    after = os.times()
+    if proc.returncode != 0:
+        sys.stderr.write(proc.stdout[-3000:] + proc.stderr[-6000:])
+        raise SystemExit(f"snakemake failed in {proj} (exit {proc.returncode})")
+    cpu = (after.children_user - before.children_user) + (after.children_system
+                                                           - before.children_system)
+    return dict(wall=wall, cpu=cpu, snakemake_cpu=float(own.read_text()), load=load,
+                rules=read_benchmarks(proj / "results"))
+
+
+def rule_table(runs):
+    """Rows (rule, n, sum, mean, share): per rule the median over ``runs`` of the job-time sum."""
+    rules = sorted({r for run in runs for r in run["rules"]})
+    rows = []
+    for r in rules:
+        sums = [sum(run["rules"].get(r, [])) for run in runs]
+        n = statistics.median(len(run["rules"].get(r, [])) for run in runs)
+        s = statistics.median(sums)
+        rows.append([r, int(n), s, s / n if n else 0.0])
+    total = sum(row[2] for row in rows)
+    rows.sort(key=lambda row: -row[2])
+    return [row + [row[2] / total if total else 0.0] for row in rows], total
+
+
+def fmt_run(i, run, kind):
+    la = "/".join(f"{v:.2f}" for v in run["load"])
+    jobs = sum(len(v) for v in run["rules"].values())
+    return (f"| {i} | {kind} | {run['wall']:.1f} | {sum(map(sum, run['rules'].values())):.1f} "
+            f"| {run['cpu']:.1f} | {run['snakemake_cpu']:.1f} | {jobs} | {la} |")
+
+
+def report(args, warm, cold, cache_note, started):
+    med = statistics.median(r["wall"] for r in warm)
+    rows, total = rule_table(warm)
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO,
+                            capture_output=True, text=True).stdout.strip() or "?"
+    dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=REPO,
+                           capture_output=True, text=True).stdout.strip()
+    try:
+        import snakemake
+        smk = snakemake.__version__
+    except Exception:  # pragma: no cover
+        smk = "?"
+    cpu_model = "?"
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu_model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    lines = [
+        "# Whole-study timing (`snakemake -j{}` of the shipped study, clean `results/`)".format(
+            args.jobs),
+        "",
+        f"Written by `benchmarks/bench_study.py` on {started:%Y-%m-%d %H:%M} (commit {commit}"
+        f"{', uncommitted changes' if dirty else ''}); {os.cpu_count()} CPUs ({cpu_model}), "
+        f"Python {platform.python_version()}, Snakemake {smk}, "
+        f"PYTHONDONTWRITEBYTECODE={'set' if os.environ.get('PYTHONDONTWRITEBYTECODE') else 'unset'}.",
+        "",
+        f"**Median wall time of {len(warm)} warm runs: {med:.1f} s** (limit {args.limit:g} s)."
+        + (f" Cold numba cache (first run, kernel compiled): {cold['wall']:.1f} s." if cold
+           else ""),
+        "",
+        f"Numba cache: {cache_note}",
+        "",
+        "| run | numba cache | wall [s] | sum of job times [s] | CPU, all processes [s] "
+        "| CPU, Snakemake itself [s] | jobs | load avg 1/5/15 min before |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    i = 1
+    if cold:
+        lines.append(fmt_run(i, cold, "cold"))
+        i += 1
+    for r in warm:
+        lines.append(fmt_run(i, r, "warm"))
+        i += 1
+    lines += [
+        "",
+        f"Where the time goes (warm runs; per rule the median over the runs of the summed "
+        f"`results/benchmarks/<rule>/*.tsv` job times, which include each job's Python "
+        f"start-up). The {total:.1f} s of job time ran in {med:.1f} s on {args.jobs} job slots "
+        f"(utilisation {total / (args.jobs * med):.0%}); Snakemake's own process used "
+        f"{statistics.median(r['snakemake_cpu'] for r in warm):.1f} s CPU.",
+        "",
+        "| rule | jobs | sum [s] | mean [s/job] | share |",
+        "|---|---|---|---|---|",
+    ]
+    for rule, n, s, mean, share in rows:
+        lines.append(f"| {rule} | {n} | {s:.1f} | {mean:.2f} | {share:.1%} |")
+    lines.append(f"| **total** | {sum(r[1] for r in rows)} | {total:.1f} | | 100% |")
+    return "\n".join(lines) + "\n", med
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--runs", type=int, default=3, help="warm runs timed (median reported)")
+    ap.add_argument("--jobs", type=int, default=2, help="snakemake -j")
+    ap.add_argument("--no-cold", action="store_true",
+                    help="skip the cold-cache run; use the checkout's numba cache as it is")
+    ap.add_argument("--out", type=Path, default=REPO / "benchmarks" / "study_timing.md",
+                    help="markdown record to write ('-': none)")
+    ap.add_argument("--keep", type=Path, default=None,
+                    help="run in this directory (created, must not exist) and keep it")
+    ap.add_argument("--limit", type=float, default=90.0, help="target median wall time [s]")
+    ap.add_argument("snakemake_args", nargs="*", help="extra snakemake arguments (after --)")
+    args = ap.parse_args(argv)
+
+    started = dt.datetime.now()
+    if args.keep is not None:
+        if args.keep.exists():
+            raise SystemExit(f"--keep {args.keep}: exists already; name a new directory")
+        args.keep.mkdir(parents=True)
+        proj = args.keep.resolve()
+    else:
+        proj = Path(tempfile.mkdtemp(prefix="runflat-bench-"))
+    try:
+        copy_project(proj)
+        env = dict(os.environ)
+        env.pop("NUMBA_DISABLE_JIT", None)
+        if args.no_cold:
+            cache = REPO / "src" / "runflat" / "__pycache__"
+            n = numba_cache_state(cache)
+            cache_note = (f"the checkout's `src/runflat/__pycache__` as found ({n} index files"
+                          f"{'' if n else ': empty, the first run compiles'}); no cold run.")
+        else:
+            cache = proj / ".numba_cache"
+            cache.mkdir()
+            env["NUMBA_CACHE_DIR"] = str(cache)
+            cache_note = ("`NUMBA_CACHE_DIR` in the copy, empty for the cold run "
+                          "(kernel compiled by its first simulate jobs), filled for the warm "
+                          "runs after it.")
+        cold = None
+        if not args.no_cold:
+            print("cold run (empty numba cache) ...", flush=True)
+            cold = run_once(proj, args.jobs, env, args.snakemake_args)
+            print(f"  wall {cold['wall']:.1f} s, load before {cold['load'][0]:.2f}", flush=True)
+        warm = []
+        for i in range(args.runs):
+            print(f"warm run {i + 1}/{args.runs} ...", flush=True)
+            warm.append(run_once(proj, args.jobs, env, args.snakemake_args))
+            print(f"  wall {warm[-1]['wall']:.1f} s, load before {warm[-1]['load'][0]:.2f}",
+                  flush=True)
+        text, med = report(args, warm, cold, cache_note, started)
+        print()
+        print(text)
+        if str(args.out) != "-":
+            args.out.parent.mkdir(parents=True, exist_ok=True)
+            args.out.write_text(text)
+            print(f"written to {args.out}")
+    finally:
+        if args.keep is None:
+            shutil.rmtree(proj, ignore_errors=True)
+    return 0 if med < args.limit else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
