@@ -81,6 +81,19 @@ def read_columns(path, columns):
     return {c: _to_numpy(table.column(c)) for c in columns}
 
 
+def read_frame(path):
+    """A Parquet file as a pandas frame, as ``pd.read_parquet`` gives it, without the dataset layer.
+
+    ``pd.read_parquet`` goes through ``pq.read_table``, which imports
+    ``pyarrow.dataset``; the frame (values, dtypes, index from the pandas
+    metadata) is the same.
+    """
+    import pyarrow.parquet as pq
+
+    with pq.ParquetFile(path) as f:
+        return f.read().to_pandas()
+
+
 # pyarrow type name -> numpy dtype of the fixed-width types read from their buffer
 _BUFFER_DTYPES = {"double": "<f8", "float": "<f4", "int64": "<i8", "int32": "<i4",
                   "int16": "<i2", "int8": "i1", "uint64": "<u8", "uint32": "<u4",

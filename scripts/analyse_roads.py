@@ -1,5 +1,10 @@
 """ISO 8608 analysis of all grid roads: PSD, fitted G_d(n0), class; profile and PSD figures."""
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("analyse_roads")
+
+from _helpers import read_columns, setup  # noqa: E402
 
 log = setup(snakemake)
 
@@ -12,8 +17,8 @@ from runflat.plots import roads as plots  # noqa: E402
 p = snakemake.params
 rows, psd_rows, psds, fits, profiles = [], [], {}, {}, {}
 for name, path in zip(p.roads, snakemake.input.roads):
-    df = pd.read_parquet(path)
-    x, z = df["x_m"].to_numpy(), df["z_m"].to_numpy()
+    prof = read_columns(path, ["x_m", "z_m"])
+    x, z = prof["x_m"], prof["z_m"]
     dx = (x[-1] - x[0]) / (x.size - 1)
     n, G, gd, letter = road.analyse_profile(z, dx, p.welch_segment_m, p.band, p.waviness)
     log.info("road %s: G_d(n0) = %.4g m^3 (%.2f e-6), class %s", name, gd, gd * 1e6, letter)

@@ -4,7 +4,12 @@ One job consumes every run file (they may be temporary), writing
 ``metrics.parquet`` (full precision), ``metrics.csv`` (canonical: fixed
 columns, sorted rows, fixed rounding) and ``psd.parquet``.
 """
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("analyse_runs")
+
+from _helpers import setup  # noqa: E402
 
 log = setup(snakemake)
 

@@ -3,7 +3,12 @@
 The points come from the footprint table (``Fz_N, half_length_m``) or from the
 super-ellipse fits of the footprint images (``Fz_N, ac_m``).
 """
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("fit_contact_length", tyre="MP")
+
+from _helpers import setup  # noqa: E402
 
 log = setup(snakemake)
 

@@ -5,7 +5,12 @@ output the per-load table ``tyre, Fz_N, ac_m, bc_m, c, iou`` sorted by load and
 the figure of the prints with their fitted outlines.
 """
 
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("fit_footprints", tyre="MP")
+
+from _helpers import setup  # noqa: E402
 
 log = setup(snakemake)  # noqa: F821
 

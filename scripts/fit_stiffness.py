@@ -1,5 +1,10 @@
 """Fit the quadratic vertical stiffness of one tyre (MODEL.md section 2)."""
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("fit_stiffness", tyre="MP")
+
+from _helpers import setup  # noqa: E402
 
 log = setup(snakemake)
 

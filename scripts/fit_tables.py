@@ -1,5 +1,10 @@
 """Concatenate the per-tyre identification results into the study's fit tables."""
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("fit_tables")
+
+from _helpers import read_frame, setup  # noqa: E402
 
 log = setup(snakemake)
 
@@ -18,7 +23,7 @@ io.write_csv(stiff[["tyre", "P1_N_per_mm", "P2_N_per_mm2", "rmse_N"]], out.stiff
 cont = pd.DataFrame([io.read_json(p) for p in inp.contact])
 io.write_csv(cont[["tyre", "qa1_m_per_N", "qa2_m_per_sqrtN", "rmse_m", "source"]], out.contact, FMT)
 
-conditions = pd.concat([pd.read_parquet(p) for p in inp.conditions], ignore_index=True)
+conditions = pd.concat([read_frame(p) for p in inp.conditions], ignore_index=True)
 io.write_parquet(conditions, out.conditions)
 io.write_csv(pd.concat([pd.read_csv(p) for p in inp.parameters], ignore_index=True),
              out.parameters, FMT)

@@ -7,7 +7,12 @@ Inputs: the tyre's cleat records and its contact-length fit (json with
 (csv), the text report with every lmfit report, and the 3x3 figure.
 """
 
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("fit_tandem", tyre="MP")
+
+from _helpers import setup  # noqa: E402
 
 log = setup(snakemake)  # noqa: F821
 

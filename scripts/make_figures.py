@@ -2,12 +2,16 @@
 
 One job draws them all: the figures are cheap, starting matplotlib is not.
 """
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("result_figures")
+
+from _helpers import read_frame, setup  # noqa: E402
 
 log = setup(snakemake)
 
 import numpy as np  # noqa: E402
-import pandas as pd  # noqa: E402
 
 from runflat.comfort import wk_weighting  # noqa: E402
 from runflat.plots import results as figs  # noqa: E402
@@ -17,7 +21,7 @@ from runflat.tyre import load_tyre  # noqa: E402
 p, inp, out = snakemake.params, snakemake.input, snakemake.output
 run_flat = dict(p.run_flat)
 
-psd = pd.read_parquet(inp.psd)
+psd = read_frame(inp.psd)
 groups = {(str(t), float(m)): g for (t, m), g in psd.groupby(["tyre", "sprung_mass_kg"])}
 pages = []
 for (tyre, mass), path in zip(p.pages, out.psd):

@@ -1,5 +1,10 @@
 """results/REPORT.md: the study's findings, generated from the metrics (no hand-typed numbers)."""
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("make_report")
+
+from _helpers import read_frame, setup  # noqa: E402
 
 log = setup(snakemake)
 
@@ -9,7 +14,7 @@ from runflat import io  # noqa: E402
 from runflat.tables import conditions_from_roads, report_markdown  # noqa: E402
 
 p = snakemake.params
-metrics = pd.read_parquet(snakemake.input.metrics)
+metrics = read_frame(snakemake.input.metrics)
 stiffness = pd.read_csv(snakemake.input.stiffness, dtype={"axle": str})
 sections = []
 studies = dict(p.items()).get("studies") or {}  # only when a study is enabled (studies.smk)

@@ -4,18 +4,22 @@ CSV files are canonical (fixed columns and row order, values rounded to the
 report's precision as strings, see ``runflat.tables``); Markdown files render
 the same numbers.
 """
-from _helpers import setup
+if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
+    from _helpers import mock_snakemake
+
+    snakemake = mock_snakemake("result_tables")
+
+from _helpers import read_frame, setup  # noqa: E402
 
 log = setup(snakemake)
 
-import pandas as pd  # noqa: E402
 
 from runflat import io  # noqa: E402
 from runflat import tables as tb  # noqa: E402
 from runflat.tyre import load_tyre  # noqa: E402
 
 p, out = snakemake.params, snakemake.output
-metrics = pd.read_parquet(snakemake.input.metrics)
+metrics = read_frame(snakemake.input.metrics)
 conditions = tb.conditions_from_roads(p.roads, p.speeds_kmh)
 run_flat = dict(p.run_flat)
 blocks = {}

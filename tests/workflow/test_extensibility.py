@@ -121,7 +121,11 @@ def test_basic_curve_of_the_new_tyre_envelopes_the_road(run, road):
     gap = b["basic_m"].to_numpy() - z["z_m"].to_numpy()
     assert gap.min() >= -1e-12                  # a dilation never dips below the road
     assert b["basic_m"].max() <= z["z_m"].max() + 1e-12
-    assert 0 < gap.mean() < 5e-3                # and bridges only short features
+    assert gap.max() < 0.02                     # and bridges only short features
+    if road == NEW_ROAD:
+        # the class C road has features shorter than the cam (the unscaled measured road
+        # is smooth at that scale: there the basic curve is the road)
+        assert gap.max() > 1e-4
 
 
 def test_metrics_of_the_new_tyre_and_road(run):

@@ -162,7 +162,9 @@ class Project:
 
     # ------------------------------------------------------------------ runs
     def command(self, *args, cores=2):
-        return [str(SNAKEMAKE), "--cores", str(cores), *map(str, args)]
+        """The snakemake command line (``cores=None``: no --cores, e.g. with a profile)."""
+        cores = [] if cores is None else ["--cores", str(cores)]
+        return [str(SNAKEMAKE), *cores, *map(str, args)]
 
     def run(self, *args, cores=2, timeout=900):
         """Run snakemake in the copy; the CompletedProcess with text stdout/stderr."""

@@ -37,7 +37,10 @@ def footprints_figure(tyre, prints, path, margin_mm=12.0):
 
     plt = style()
     n = len(prints)
-    fig, axes = plt.subplots(1, n, figsize=(3.6 * n, 3.9), squeeze=False)
+    fig, axes = plt.subplots(1, n, figsize=(3.1 * n + 0.4, 3.75), squeeze=False)
+    # fixed margins: a tight bounding box would draw the scans twice
+    fig.subplots_adjust(left=0.6 / (3.1 * n + 0.4), right=0.99, bottom=0.13, top=0.80,
+                        wspace=0.22)
     half = max(max(p["fit"].ac_m, p["fit"].bc_m) for p in prints) * 1e3 + margin_mm
     for ax, p in zip(axes[0], prints):
         f = p["fit"]
@@ -67,4 +70,4 @@ def footprints_figure(tyre, prints, path, margin_mm=12.0):
     axes[0][0].set_ylabel("y, lateral [mm]")
     axes[0][0].legend(loc="lower left", fontsize=7, frameon=True, framealpha=0.8)
     fig.suptitle(f"{tyre}: footprints and super-ellipse fits", fontsize=10)
-    save(fig, path)
+    save(fig, path, tight=False)

@@ -29,6 +29,7 @@ def stiffness_fit(deflection_mm, force_N, k1, k2, tyre, path):
     d = np.asarray(deflection_mm, dtype=float)
     fig, (ax, axr) = plt.subplots(2, 1, figsize=(5, 4.5), sharex=True,
                                   gridspec_kw={"height_ratios": [3, 1]})
+    fig.subplots_adjust(left=0.15, right=0.97, bottom=0.11, top=0.93, hspace=0.1)
     dd = np.linspace(0.0, d.max(), 200)
     ax.plot(d, force_N, ".", ms=3, color="0.4", label="measured")
     ax.plot(dd, force(dd * 1e-3, k1, k2), "C0",
@@ -40,7 +41,7 @@ def stiffness_fit(deflection_mm, force_N, k1, k2, tyre, path):
     axr.axhline(0.0, color="k", lw=0.8)
     axr.set_xlabel("deflection d_z [mm]")
     axr.set_ylabel("residual [N]")
-    save(fig, path)
+    save(fig, path, tight=False)  # fixed margins: no second draw for a tight bounding box
 
 
 def contact_lengths(fits, measured, load_range_N, path):
@@ -61,6 +62,7 @@ def contact_lengths(fits, measured, load_range_N, path):
 
     plt = style()
     fig, ax = plt.subplots(figsize=(5.5, 4))
+    fig.subplots_adjust(left=0.13, right=0.97, bottom=0.12, top=0.92)
     F = np.linspace(load_range_N[0], load_range_N[1], 300)
     for i, row in enumerate(fits.itertuples()):
         c = f"C{i % 10}"
@@ -72,4 +74,4 @@ def contact_lengths(fits, measured, load_range_N, path):
     ax.set_ylabel("half contact length a [mm]")
     ax.set_title("a(F_z) = q_a1 F_z + q_a2 √F_z  (points: footprints)")
     ax.legend()
-    save(fig, path)
+    save(fig, path, tight=False)  # fixed margins: no second draw for a tight bounding box

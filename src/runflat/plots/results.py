@@ -169,7 +169,7 @@ def total_stiffness(table, run_flat, path):
             ax.legend(loc="lower right", fontsize=8, title="* = run-flat", title_fontsize=8)
             axd.legend(loc="best", fontsize=7, ncol=2)
     fig.tight_layout()
-    save(fig, path)
+    save(fig, path, tight=False)  # laid out by tight_layout: no second draw for a tight box
 
 
 def wk_weighting(f_Hz, wk, band_Hz, path):
@@ -190,6 +190,7 @@ def wk_weighting(f_Hz, wk, band_Hz, path):
     f = np.asarray(f_Hz, dtype=float)
     w = np.asarray(wk, dtype=float)
     fig, (ax, axdb) = plt.subplots(2, 1, figsize=(5.5, 5.0), sharex=True)
+    fig.subplots_adjust(left=0.14, right=0.97, bottom=0.1, top=0.94, hspace=0.1)
     ax.loglog(f, w, "C0")
     ax.axvspan(band_Hz[0], band_Hz[1], color="C2", alpha=0.08,
                label=f"comfort band {band_Hz[0]:g}–{band_Hz[1]:g} Hz")
@@ -201,4 +202,4 @@ def wk_weighting(f_Hz, wk, band_Hz, path):
     axdb.set_ylim(-60, 5)
     axdb.set_xlabel("frequency [Hz]")
     axdb.set_ylabel("W_k [dB]")
-    save(fig, path)
+    save(fig, path, tight=False)  # fixed margins: no second draw for a tight bounding box

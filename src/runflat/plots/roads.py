@@ -47,7 +47,7 @@ def road_profile(x, z, name, path, zoom_m=10.0, zoom_centre_m=None):
     axz.set_ylabel("z [mm]")
     axz.set_title(f"zoom {lo:g}-{hi:g} m")
     fig.tight_layout()
-    save(fig, path)
+    save(fig, path, tight=False)  # laid out by tight_layout: no second draw for a tight box
 
 
 def road_psds(psds, fits, band, path, waviness=2.0):
@@ -97,7 +97,7 @@ def road_psds(psds, fits, band, path, waviness=2.0):
                  f"{band[0]:g}-{band[1]:g} cycles/m; dashed: fits (w = {waviness:g})")
     ax.legend(loc="lower left", fontsize=8)
     fig.tight_layout()
-    save(fig, path)
+    save(fig, path, tight=False)
 
 
 def feature_window(x, z, curves, window_m):
@@ -163,4 +163,4 @@ def basic_curves(x, z, curves, road, path, window_m=10.0):
     axd.set_xlabel("x [m]")
     axd.set_ylabel("B - z [mm]")
     fig.tight_layout()
-    save(fig, path)
+    save(fig, path, tight=False)

@@ -37,7 +37,10 @@ def cleat_fits(curves, path, title=None):
     heights = sorted(curves["cleat_height_mm"].unique())
     nr, nc = len(heights), len(loads)
     fig = plt.figure(figsize=(3.6 * nc, 3.3 * nr))
-    outer = fig.add_gridspec(nr, nc, hspace=0.32, wspace=0.28, top=0.93, bottom=0.05)
+    # fixed margins on all four sides: no tight bounding box, whose extra draw of these 18
+    # axes would cost a third of the figure's time
+    outer = fig.add_gridspec(nr, nc, hspace=0.32, wspace=0.28, top=0.925, bottom=0.05,
+                             left=0.065, right=0.985)
     handles = None
     for i, h in enumerate(heights):
         for j, load in enumerate(loads):
@@ -66,8 +69,8 @@ def cleat_fits(curves, path, title=None):
             if handles is None:
                 handles = ax_w.get_legend_handles_labels()
     if handles is not None:
-        fig.legend(*handles, loc="upper center", ncol=4, bbox_to_anchor=(0.5, 0.985),
+        fig.legend(*handles, loc="upper center", ncol=4, bbox_to_anchor=(0.5, 0.978),
                    markerscale=5)
     if title:
-        fig.suptitle(title, y=1.0)
-    save(fig, path)
+        fig.suptitle(title, y=0.995)
+    save(fig, path, tight=False)

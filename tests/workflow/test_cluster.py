@@ -1,0 +1,68 @@
+"""Issue 6, beyond one machine: the cluster profiles.
+
+``workflow/profiles/local-cluster`` is a tested stand-in for a cluster: the
+cluster-generic executor submits every job through ``submit.sh`` (detached job
+scripts, a printed job id, as sbatch would). The small study run through it
+must give the same tables as the local run. ``workflow/profiles/slurm`` cannot
+run here (no SLURM); a dry run checks that Snakemake and the installed
+snakemake-executor-plugin-slurm accept it and that its resources reach the jobs.
+"""
+
+import re
+
+import pytest
+from wf_project import TABLES, Project, assert_ok, differing, output_text, partial_outputs
+
+PROFILE = "workflow/profiles/local-cluster"
+
+
+@pytest.fixture(scope="module")
+def cluster_run(tmp_path_factory):
+    p = Project(tmp_path_factory.mktemp("cluster") / "proj")
+    run = p.run("--profile", PROFILE, cores=None)
+    assert_ok(run)
+    p.result = run
+    return p
+
+
+def test_cluster_run_gives_the_tables_of_the_local_run(reference_run, cluster_run):
+    assert differing(reference_run, cluster_run, TABLES) == []
+    assert reference_run.outputs() == cluster_run.outputs()
+    assert cluster_run.stray_files() == [] and partial_outputs(cluster_run) == {}
+
+
+def test_every_job_went_through_submit_sh(cluster_run):
+    text = output_text(cluster_run.result)
+    assert f"Using profile {PROFILE}" in text
+    ids = re.findall(r"Submitted (?:group )?job \S+ with external jobid '(local-[^']+)'", text)
+    assert len(ids) >= 5, text[-3000:]
+    logs = cluster_run.file(".snakemake/local-cluster")
+    for i in ids:       # submit.sh's record of each job: the job script's own Snakemake run
+        err = (logs / f"{i}.err").read_text()
+        assert "--mode remote" in err and "Finished jobid" in err, err[-2000:]
+    # every rule of the study ran inside a submitted job; only `all` ran locally
+    remote = set()
+    for f in logs.glob("*.err"):
+        remote |= set(re.findall(r"^(?:local)?rule (\w+):", f.read_text(), flags=re.M))
+    local = set(re.findall(r"^localrule (\w+):", cluster_run.result.stdout + text, flags=re.M))
+    expected = {"fit_stiffness", "fit_footprints", "fit_contact_length", "fit_tandem",
+                "tyre_parameters", "fit_tables", "prepare_road", "analyse_roads", "basic_curve",
+                "plot_basic_curves", "simulate", "analyse_runs", "result_tables",
+                "result_figures", "make_report"}
+    assert expected <= remote, expected - remote
+    assert local == {"all"}
+
+
+def test_slurm_profile_is_accepted(project):
+    import snakemake_executor_plugin_slurm  # noqa: F401  (installed: the profile's executor)
+
+    run = project.run("-n", "--profile", "workflow/profiles/slurm", cores=None)
+    assert_ok(run)
+    text = output_text(run)
+    assert "Using profile workflow/profiles/slurm" in text
+    resources = [ln for ln in text.splitlines() if ln.strip().startswith("resources:")]
+    assert resources
+    for ln in resources:   # the profile's default resources reach every job
+        for r in ("slurm_account=your_account", "slurm_partition=short", "runtime=15",
+                  "mem_mb=1000", "cpus_per_task=1"):
+            assert r in ln, ln
