@@ -11,6 +11,7 @@ from the Snakefile, so a script also runs outside Snakemake (debugging).
 
 import logging
 import sys
+from contextlib import contextmanager
 from pathlib import Path
 
 try:  # installed (README) or, e.g. in a --use-conda environment, from the checkout
@@ -193,26 +194,13 @@ def mock_snakemake(rulename, root_dir=None, configfiles=None, **wildcards):
     """
     import os
 
-    from snakemake.api import SnakemakeApi
+    import snakemake.api  # noqa: F401 -- first: snakemake.dag alone imports circularly
     from snakemake.dag import DAG
     from snakemake.iocontainers import Snakemake
     from snakemake.jobs import Job
-    from snakemake.settings.types import (ConfigSettings, DAGSettings, OutputSettings,
-                                          ResourceSettings)
 
-    root = Path(root_dir).resolve() if root_dir is not None else Path(__file__).resolve().parents[1]
-    snakefile = root / "Snakefile"
-    if not snakefile.is_file():
-        raise FileNotFoundError(f"mock_snakemake: no Snakefile in {root}")
-    if isinstance(configfiles, (str, Path)):
-        configfiles = [configfiles]
-    config_settings = ConfigSettings(
-        configfiles=[Path(f).resolve() for f in configfiles or []])
-    with SnakemakeApi(OutputSettings(enable_file_logging=False)) as api:
-        workflow_api = api.workflow(resource_settings=ResourceSettings(cores=1),
-                                    config_settings=config_settings,
-                                    snakefile=snakefile, workdir=root)
-        workflow = workflow_api.dag(DAGSettings()).workflow_api._workflow  # parsed Snakefile
+    with parsed_workflow(root_dir, configfiles) as workflow:
+        root = Path(workflow.basedir)
         rule = workflow.get_rule(rulename)
         expected, given = set(rule.wildcard_names), set(wildcards)
         if expected != given:
@@ -229,3 +217,40 @@ def mock_snakemake(rulename, root_dir=None, configfiles=None, **wildcards):
         Path(f).parent.mkdir(parents=True, exist_ok=True)
     os.chdir(root)
     return smk
+
+
+@contextmanager
+def parsed_workflow(root_dir=None, configfiles=None):
+    """The parsed Snakefile of a project (Snakemake 9 API), inside its working directory.
+
+    Parameters
+    ----------
+    root_dir : str or Path, optional
+        Project directory holding the ``Snakefile``; default the parent of
+        this ``scripts/`` directory.
+    configfiles : str or list of str, optional
+        Config files replacing the Snakefile's ``configfile:``.
+
+    Yields
+    ------
+    snakemake.workflow.Workflow
+        With its rules and config; the working directory is ``root_dir`` until
+        the block ends.
+    """
+    from snakemake.api import SnakemakeApi
+    from snakemake.settings.types import (ConfigSettings, DAGSettings, OutputSettings,
+                                          ResourceSettings)
+
+    root = Path(root_dir).resolve() if root_dir is not None else Path(__file__).resolve().parents[1]
+    snakefile = root / "Snakefile"
+    if not snakefile.is_file():
+        raise FileNotFoundError(f"no Snakefile in {root}")
+    if isinstance(configfiles, (str, Path)):
+        configfiles = [configfiles]
+    config_settings = ConfigSettings(configfiles=[Path(f).resolve() for f in configfiles or []])
+    with SnakemakeApi(OutputSettings(enable_file_logging=False)) as api:
+        workflow_api = api.workflow(resource_settings=ResourceSettings(cores=1),
+                                    config_settings=config_settings,
+                                    snakefile=snakefile, workdir=root)
+        # the DAG API parses the Snakefile; the parsed workflow has no public accessor in 9.x
+        yield workflow_api.dag(DAGSettings()).workflow_api._workflow

@@ -797,8 +797,9 @@ def attribution_markdown(table, bases, donors):
             "= total − sum of the groups (interaction of the groups). Groups: stiffness = k1, "
             "k2; enveloping = tandem-cam parameters, unloaded radius and contact length; "
             "unsprung mass = front and rear. *Ill-conditioned*: the total difference is "
-            "below 0.1 % or the group effects largely cancel, so the shares are not fractions "
-            "of anything meaningful.\n\n"
+            "below 0.1 % of the conventional average, or the absolute effects of the groups "
+            "and the remainder add up to more than twice the total (they largely cancel); "
+            "the shares of such a row are not fractions of anything meaningful.\n\n"
             + _md_table(header, rows, ["l", "l", "r", "r"] + ["r"] * len(comps) + ["l"]) + "\n")
 
 
@@ -901,9 +902,10 @@ def attribution_section(table, bases, donors):
         if _true(first["ill_conditioned"]):
             parts = ", ".join(f"{c.replace('_', ' ')} {_signed(g.loc[c, 'contribution_pct'])}"
                               for c in groups)
-            lines.append(f"{lead} shares ill-conditioned (the groups largely cancel or the "
-                         f"difference is tiny); the groups alone move it by {parts} "
-                         "percentage points.")
+            lines.append(f"{lead} shares ill-conditioned (the groups largely cancel: their "
+                         "absolute effects add up to more than twice the total, or the total "
+                         f"is below 0.1 %); the groups alone move it by {parts} percentage "
+                         "points.")
             continue
         top = max(groups, key=lambda c: abs(g.loc[c, "share"]))
 

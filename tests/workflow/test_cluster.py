@@ -33,7 +33,7 @@ def test_cluster_run_gives_the_tables_of_the_local_run(reference_run, cluster_ru
 
 def test_every_job_went_through_submit_sh(cluster_run):
     text = output_text(cluster_run.result)
-    assert f"Using profile {PROFILE}" in text
+    assert re.search(rf"Using profiles? {PROFILE}\b", text)
     ids = re.findall(r"Submitted (?:group )?job \S+ with external jobid '(local-[^']+)'", text)
     assert len(ids) >= 5, text[-3000:]
     logs = cluster_run.file(".snakemake/local-cluster")
@@ -44,7 +44,7 @@ def test_every_job_went_through_submit_sh(cluster_run):
     remote = set()
     for f in logs.glob("*.err"):
         remote |= set(re.findall(r"^(?:local)?rule (\w+):", f.read_text(), flags=re.M))
-    local = set(re.findall(r"^localrule (\w+):", cluster_run.result.stdout + text, flags=re.M))
+    local = set(re.findall(r"^localrule (\w+):", text, flags=re.M))
     expected = {"fit_stiffness", "fit_footprints", "fit_contact_length", "fit_tandem",
                 "tyre_parameters", "fit_tables", "prepare_road", "analyse_roads", "basic_curve",
                 "plot_basic_curves", "simulate", "analyse_runs", "result_tables",
@@ -59,7 +59,7 @@ def test_slurm_profile_is_accepted(project):
     run = project.run("-n", "--profile", "workflow/profiles/slurm", cores=None)
     assert_ok(run)
     text = output_text(run)
-    assert "Using profile workflow/profiles/slurm" in text
+    assert re.search(r"Using profiles? workflow/profiles/slurm\b", text)
     resources = [ln for ln in text.splitlines() if ln.strip().startswith("resources:")]
     assert resources
     for ln in resources:   # the profile's default resources reach every job

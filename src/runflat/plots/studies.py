@@ -131,21 +131,28 @@ def attribution_bars(table, path):
             rows = t[t["component"] == comp].set_index("quantity").loc[quantities]
             off = 0.4 - (j + 0.5) * h
             bars = ax.barh(y + off, rows["contribution_pct"].to_numpy(dtype=float), height=h,
-                           color=_GROUP_COLOURS.get(comp, f"C{j + 3}"),
-                           label=comp.replace("_", " "))
+                           color=_GROUP_COLOURS.get(comp, f"C{j + 3}"))
             for bar, ill in zip(bars, rows["ill_conditioned"].to_numpy(dtype=bool)):
                 if ill:
                     bar.set_hatch("///")
                     bar.set_edgecolor("k")
         tot = (t.drop_duplicates("quantity").set_index("quantity").loc[quantities,
                                                                          "total_difference_pct"])
-        ax.plot(tot.to_numpy(dtype=float), y, "D", color="k", ms=4, label="total difference")
+        ax.plot(tot.to_numpy(dtype=float), y, "D", color="k", ms=4)
         ax.axvline(0.0, color="k", lw=0.8)
         ax.set_title(f"sprung mass {_fmt(m)} kg")
         ax.set_xlabel("contribution [% points of the conv. average]")
         ax.set_yticks(y)
         ax.set_yticklabels(_labels(quantities))
-    axes[0, -1].legend(loc="center left", bbox_to_anchor=(1.02, 0.5), fontsize=8)
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    handles = [Patch(facecolor=_GROUP_COLOURS.get(c, f"C{j + 3}"), label=c.replace("_", " "))
+               for j, c in enumerate(comps)]
+    handles += [Patch(facecolor="white", edgecolor="k", hatch="///", label="ill-conditioned"),
+                Line2D([], [], ls="", marker="D", color="k", ms=4, label="total difference")]
+    axes[0, -1].legend(handles=handles, loc="center left", bbox_to_anchor=(1.02, 0.5),
+                       fontsize=8)
     fig.suptitle("Conventional tyres with one run-flat property group at a time "
                  "(hatched: shares ill-conditioned)")
     fig.tight_layout()

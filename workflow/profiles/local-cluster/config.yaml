@@ -11,8 +11,8 @@ latency-wait: 5
 seconds-between-status-checks: 1
 rerun-incomplete: true
 # Every submitted job is a fresh Snakemake process (~3 s before the rule starts), so short
-# jobs are bundled as one would on a real cluster: a tyre's identification chain, the
-# roads, three (tyre, road) basic curves with their simulations, the analysis.
+# jobs are bundled as one would on a real cluster: the identification chains of up to three
+# tyres, the roads, three (tyre, road) basic curves with their simulations, the analysis.
 groups:
   - fit_stiffness=identify
   - fit_footprints=identify
@@ -28,4 +28,5 @@ groups:
   - result_figures=results
   - make_report=results
 group-components:
+  - identify=3
   - grid=3

@@ -1,0 +1,132 @@
+"""Scripts runnable outside Snakemake: ``mock_snakemake`` (scripts/_helpers.py).
+
+A script run by hand (``python scripts/<script>.py``) builds its job's
+``snakemake`` object from the Snakefile and must do exactly what the job does.
+Checked in a copy of the project with the small study (``wf_project``):
+
+* ``fit_stiffness`` run by hand writes the same JSON, byte for byte, as the
+  Snakemake job, and its fit equals the closed-form solution of the normal
+  equations of ``F = k1 d + k2 d^2`` on the copy's data;
+* the object's input (an input function), params (a lambda), output, log,
+  wildcards and config are those of the rule in the copy;
+* wrong wildcards are refused naming the rule's wildcards;
+* every script's guard names a rule that runs that script, with exactly that
+  rule's wildcards;
+* importing ``_helpers`` (what a job does) does not import snakemake.
+"""
+
+from __future__ import annotations
+
+import ast
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from wf_project import ROOT, assert_ok
+
+
+def _helpers(project, monkeypatch):
+    """The copy's scripts/_helpers.py, imported; the working directory restored afterwards."""
+    monkeypatch.syspath_prepend(str(project.path / "scripts"))
+    monkeypatch.chdir(project.path.parent)
+    monkeypatch.delitem(sys.modules, "_helpers", raising=False)
+    import _helpers
+
+    return _helpers
+
+
+def test_script_by_hand_equals_the_job(project):
+    target = "results/fits/stiffness/MP.json"
+    assert_ok(project.run(target, cores=1))
+    by_snakemake = project.file(target).read_bytes()
+    project.file(target).unlink()
+    project.file("results/figures/identification/stiffness_MP.png").unlink()
+
+    run = subprocess.run([sys.executable, "scripts/fit_stiffness.py"], cwd=project.path,
+                         capture_output=True, text=True, timeout=300)
+    assert run.returncode == 0, run.stderr[-4000:]
+    assert project.file(target).read_bytes() == by_snakemake
+    assert project.file("results/figures/identification/stiffness_MP.png").stat().st_size > 0
+    assert "MP: P1 =" in project.file("results/logs/fit_stiffness/MP.log").read_text()
+
+    # independent expectation: Cramer's rule on the 2x2 normal equations, d in m
+    d_mm, F = np.loadtxt(project.file("data/stiffness/MP.csv"), delimiter=",", skiprows=1,
+                         unpack=True)
+    d = d_mm * 1e-3
+    s2, s3, s4 = (d ** 2).sum(), (d ** 3).sum(), (d ** 4).sum()
+    b1, b2 = (d * F).sum(), (d ** 2 * F).sum()
+    det = s2 * s4 - s3 * s3
+    fit = json.loads(by_snakemake)
+    assert fit["k1_N_per_m"] == pytest.approx((b1 * s4 - s3 * b2) / det, rel=1e-9)
+    assert fit["k2_N_per_m2"] == pytest.approx((s2 * b2 - s3 * b1) / det, rel=1e-9)
+    assert fit["n_points"] == d.size
+
+
+def test_job_object(project, monkeypatch):
+    h = _helpers(project, monkeypatch)
+    root = project.path.resolve()
+    # BT takes its a(F) points from a footprint table in the small study (input function,
+    # params lambda), MP from its image fits
+    smk = h.mock_snakemake("fit_contact_length", root_dir=root, tyre="BT")
+    assert list(smk.input) == [str(root / "data/footprint/BT.csv")]
+    assert list(smk.output) == [str(root / "results/fits/contact/BT.json")]
+    assert list(smk.log) == [str(root / "results/logs/fit_contact_length/BT.log")]
+    assert smk.params.source == "table"
+    assert smk.wildcards.tyre == "BT" and smk.rule == "fit_contact_length"
+    assert smk.config["grid"]["tyres"] == project.config["grid"]["tyres"]
+    assert Path.cwd() == root                    # like a job: relative paths resolve here
+    assert (root / "results/logs/fit_contact_length").is_dir()
+    mp = h.mock_snakemake("fit_contact_length", root_dir=root, tyre="MP")
+    assert list(mp.input) == [str(root / "results/fits/footprints/MP.csv")]
+    assert mp.params.source == "images"
+
+    sim = h.mock_snakemake("simulate", root_dir=root, tyre="NX", road="G", speed="90",
+                           mass="520")
+    assert sim.params.speed_kmh == 90.0 and sim.params.mass_kg == 520.0
+    assert sim.params.tyre == "NX" and sim.params.road == "G"
+    assert sim.params.simulation == {k: v for k, v in project.config["simulation"].items()
+                                     if k != "keep_series"}
+    assert sim.input.basic_curve == str(root / "results/basic_curves/NX_roadG.parquet")
+    assert list(sim.output) == [str(root / "results/runs/520kg/NX_roadG_90kmh.parquet")]
+
+    with pytest.raises(ValueError, match=r"rule simulate has wildcards \['mass', 'road', "
+                                         r"'speed', 'tyre'\], got \['tyre'\]"):
+        h.mock_snakemake("simulate", root_dir=root, tyre="MP")
+
+
+def _guards(scripts):
+    """(script, rule, wildcards) of every ``snakemake = mock_snakemake(...)`` guard."""
+    out = []
+    for path in sorted(scripts.glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if (isinstance(node, ast.Call) and getattr(node.func, "id", None) == "mock_snakemake"
+                    and path.name != "_helpers.py"):
+                rule = ast.literal_eval(node.args[0])
+                wc = {k.arg: ast.literal_eval(k.value) for k in node.keywords}
+                out.append((path.name, rule, wc))
+    return out
+
+
+def test_every_guard_names_its_rule(project, monkeypatch):
+    guards = _guards(project.path / "scripts")
+    assert {g[0] for g in guards} >= {"simulate.py", "fit_stiffness.py", "analyse_runs.py",
+                                      "make_figures.py", "basic_curve.py", "fit_tandem.py"}
+    h = _helpers(project, monkeypatch)
+    with h.parsed_workflow(project.path) as wf:
+        for script, rule, wc in guards:
+            r = wf.get_rule(rule)
+            assert Path(r.script).name == script, (script, rule)
+            assert set(r.wildcard_names) == set(wc), (script, rule)
+
+
+def test_helpers_do_not_import_snakemake():
+    code = ("import sys; sys.path.insert(0, 'scripts'); import _helpers; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+            "('snakemake', 'pandas', 'matplotlib')))")
+    run = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True,
+                         text=True, timeout=60)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "[]"
