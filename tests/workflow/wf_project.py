@@ -207,9 +207,13 @@ class Project:
                       if p.is_file() and p.relative_to(res).parts[0] not in ("logs", "benchmarks"))
 
     def incomplete_markers(self):
-        """Snakemake's markers of jobs started but not recorded as finished."""
+        """Outputs Snakemake marks as incomplete (jobs started, not recorded as finished)."""
+        from base64 import urlsafe_b64decode
+
         d = self.path / ".snakemake" / "incomplete"
-        return sorted(p.name for p in d.rglob("*") if p.is_file()) if d.is_dir() else []
+        if not d.is_dir():
+            return []
+        return sorted(urlsafe_b64decode(p.name).decode() for p in d.rglob("*") if p.is_file())
 
 
 # --------------------------------------------------------------------------- #
