@@ -76,13 +76,46 @@ def copy_project(dest):
 
 
 def read_benchmarks(results):
-    """Per rule: list of job wall times [s] from ``results/benchmarks/<rule>/*.tsv``."""
-    out = {}
+    """Per rule: job wall times [s] (``results/benchmarks/<rule>/*.tsv``, first column) and
+    the jobs' (start, end) times [epoch s] (end: the file's mtime, written as the job ends)."""
+    times, spans = {}, []
     for f in sorted((results / "benchmarks").glob("*/*.tsv")):
         with open(f, newline="") as fh:
             rows = list(csv.reader(fh, delimiter="\t"))
-        out.setdefault(f.parent.name, []).extend(float(r[0]) for r in rows[1:] if r)
-    return out
+        s = [float(r[0]) for r in rows[1:] if r]
+        times.setdefault(f.parent.name, []).extend(s)
+        end = f.stat().st_mtime
+        spans.extend((end - v, end, f.parent.name) for v in s)
+    return times, spans
+
+
+def timeline(spans, t_start, t_end, slots):
+    """Where the slots were idle: start-up, gaps, tail, and the time fewer than ``slots`` jobs ran.
+
+    Returns a dict: ``startup`` (before the first job), ``shutdown`` (after the last),
+    ``gaps`` (no job running in between), ``under`` (time with at least one idle slot, per
+    rule running alone then, or '-' for none), all in seconds.
+    """
+    if not spans:
+        return dict(startup=t_end - t_start, shutdown=0.0, gaps=0.0, under={})
+    events = sorted([(a, 1, r) for a, b, r in spans] + [(b, -1, r) for a, b, r in spans],
+                    key=lambda e: (e[0], e[1]))
+    running, under, gaps = [], {}, 0.0
+    t_prev = events[0][0]
+    for t, kind, rule in events:
+        dt_ = t - t_prev
+        if dt_ > 0 and len(running) < slots:
+            if not running:
+                gaps += dt_
+            key = "+".join(sorted(set(running))) if running else "-"
+            under[key] = under.get(key, 0.0) + dt_
+        if kind == 1:
+            running.append(rule)
+        else:
+            running.remove(rule)
+        t_prev = t
+    return dict(startup=max(0.0, min(a for a, _, _ in spans) - t_start),
+                shutdown=max(0.0, t_end - max(b for _, b, _ in spans)), gaps=gaps, under=under)
 
 
 def numba_cache_state(cache_dir):
@@ -99,18 +132,21 @@ def run_once(proj, jobs, env, extra):
     code = _SNAKEMAKE.format(out=str(own))
     load = os.getloadavg()
     before = os.times()
+    t_start = time.time()
     t0 = time.perf_counter()
     proc = subprocess.run([sys.executable, "-c", code, "snakemake", "-j", str(jobs), "--quiet",
                            "all", *extra], cwd=proj, env=env, capture_output=True, text=True)
     wall = time.perf_counter() - t0
+    t_end = time.time()
     after = os.times()
     if proc.returncode != 0:
         sys.stderr.write(proc.stdout[-3000:] + proc.stderr[-6000:])
         raise SystemExit(f"snakemake failed in {proj} (exit {proc.returncode})")
     cpu = (after.children_user - before.children_user) + (after.children_system
                                                            - before.children_system)
+    rules, spans = read_benchmarks(proj / "results")
     return dict(wall=wall, cpu=cpu, snakemake_cpu=float(own.read_text()), load=load,
-                rules=read_benchmarks(proj / "results"))
+                rules=rules, timeline=timeline(spans, t_start, t_end, jobs))
 
 
 def rule_table(runs):
@@ -194,6 +230,23 @@ def report(args, warm, cold, cache_note, started):
     for rule, n, s, mean, share in rows:
         lines.append(f"| {rule} | {n} | {s:.1f} | {mean:.2f} | {share:.1%} |")
     lines.append(f"| **total** | {sum(r[1] for r in rows)} | {total:.1f} | | 100% |")
+    # the timeline of the median run: when were job slots idle?
+    mid = sorted(warm, key=lambda r: r["wall"])[len(warm) // 2]
+    tl = mid["timeline"]
+    idle = sorted(tl["under"].items(), key=lambda kv: -kv[1])
+    lines += [
+        "",
+        f"Idle job slots in the median run ({mid['wall']:.1f} s): Snakemake's start-up before "
+        f"the first job {tl['startup']:.1f} s, after the last job {tl['shutdown']:.1f} s, no job "
+        f"running between jobs {tl['gaps']:.1f} s; fewer than {args.jobs} jobs running "
+        f"{sum(tl['under'].values()):.1f} s, while these ran alone:",
+        "",
+        "| running alone | s |",
+        "|---|---|",
+    ]
+    for key, v in idle:
+        if v >= 0.05:
+            lines.append(f"| {key if key != '-' else '(none)'} | {v:.1f} |")
     return "\n".join(lines) + "\n", med
 
 

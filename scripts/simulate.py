@@ -43,7 +43,9 @@ elapsed = time.perf_counter() - t0
 meta = simulate.metadata(setup_, tyre=p.tyre, road=p.road, speed_kmh=p.speed_kmh,
                          sprung_mass_kg=p.mass_kg)
 with atomic_path(snakemake.output[0]) as tmp:
-    pq.write_table(simulate.to_table(series, meta), tmp)
+    # no dictionary encoding: ~40k distinct floats per column never fit one, and trying costs
+    # 50 ms a job (the table read back is the same; the file is a third smaller)
+    pq.write_table(simulate.to_table(series, meta), tmp, use_dictionary=False)
 
 log.info("%s: %d steps, %d samples (%.1f m after a %.0f m lead-in) in %.2f s; RMS acc_cog %.3f "
          "m/s^2, RMS dyn. load front/rear %.0f/%.0f N; lift-off front/rear %.2f/%.2f %%",

@@ -304,9 +304,9 @@ def test_data_error_is_refused_naming_file_column_problem(outcomes, case):
 # --------------------------------------------------------------------------- #
 # numerics
 # --------------------------------------------------------------------------- #
-def test_fit_driven_to_its_bounds_by_data_is_a_warning(tmp_path):
+def test_fit_driven_to_its_bounds_by_data_is_a_warning(tmp_path, reference_run):
     """Cleat records without response (w and F_ax all zero): every fit ends at a bound."""
-    p = Project(tmp_path / "proj")
+    p = Project.clone(reference_run, tmp_path / "proj")      # only fit_tandem reruns
     frame(CLEAT, lambda df: df.assign(w_m="0.0", Fax_N="0.0"))(p)
     run = p.run(T_TANDEM, cores=1)
     assert_ok(run)
@@ -324,13 +324,18 @@ def test_fit_driven_to_its_bounds_by_data_is_a_warning(tmp_path):
 
 
 @pytest.fixture(scope="module")
-def rough_road(tmp_path_factory):
-    """Tyre NX alone on the measured cut scaled by 8 at 50 km/h: the tyre leaves the road."""
-    p = Project(tmp_path_factory.mktemp("liftoff") / "proj")
+def rough_road(tmp_path_factory, reference_run):
+    """Tyre NX alone on the measured cut scaled by 8 at 50 km/h: the tyre leaves the road.
+
+    A clone of the reference run: NX's identification is reused, the road, its basic
+    curve, the run and the analysis are redone.
+    """
+    p = Project.clone(reference_run, tmp_path_factory.mktemp("liftoff") / "proj")
     set_key(p.config, "roads.1", {"file": ROAD, "scale": 8.0, "speeds_kmh": [50]})
     set_key(p.config, "grid", {"tyres": [NX], "roads": ["1"], "sprung_masses_kg": [520]})
     p.write_config()
     run = p.run("results/REPORT.md", "results/metrics.csv")
+    assert "rule fit_tandem:" not in run.stdout + run.stderr     # the clone was up to date
     return p, run
 
 

@@ -37,7 +37,7 @@ TIMEOUT = 600
 def _kill_when(project, ready, sig):
     """Start the study, send ``sig`` to its process group once ``ready(project, proc)``."""
     proc = project.start()
-    seen = wait_for(lambda: ready(project, proc), TIMEOUT, proc, poll=0.01)
+    seen = wait_for(lambda: ready(project, proc), TIMEOUT, proc, poll=0.02)
     kill_group(proc, sig)
     rc = proc.wait(timeout=TIMEOUT)
     # the group (snakemake and every job it started) is gone

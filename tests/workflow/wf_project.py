@@ -153,6 +153,20 @@ class Project:
         self.config = small_config() if config is None else config
         self.write_config()
 
+    @classmethod
+    def clone(cls, other, path):
+        """A copy of the finished project ``other`` with its results and Snakemake state.
+
+        File times are kept, so Snakemake finds everything up to date and reruns only
+        what a later edit of the config or a data file makes out of date.
+        """
+        shutil.copytree(other.path, path, symlinks=True, ignore=shutil.ignore_patterns(
+            "snakemake-*.out", "locks", "local-cluster"))
+        p = cls.__new__(cls)
+        p.path = Path(path)
+        p.config = copy.deepcopy(other.config)
+        return p
+
     # ------------------------------------------------------------------ config
     def write_config(self, config=None, text=None):
         """Write ``config`` (default self.config) or raw YAML ``text`` as the copy's config.yaml."""
