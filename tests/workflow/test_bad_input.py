@@ -1,4 +1,4 @@
-"""Issue 7: bad input is refused by the workflow as a user runs it, naming key or file+column+problem.
+"""Issue 7: bad input is refused as a user runs the workflow, naming key or file, column, problem.
 
 Table-driven: every case edits the small config or corrupts one data file in a
 fresh project copy and runs ``snakemake`` (``-n`` for config errors, which are

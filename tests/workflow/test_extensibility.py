@@ -37,10 +37,12 @@ def _lstsq(columns, y):
 
 def test_no_code_changed(run):
     """The new tyre and road are config and data only: the workflow files are the shipped ones."""
-    for d in ("workflow", "scripts"):
-        cmp = filecmp.dircmp(SOURCE / d, run.file(d), ignore=["__pycache__"])
-        assert not (cmp.diff_files or cmp.left_only), (d, cmp.diff_files, cmp.left_only)
-    assert filecmp.cmp(SOURCE / "Snakefile", run.file("Snakefile"), shallow=False)
+    shipped = [f for d in ("workflow", "scripts") for f in sorted((SOURCE / d).rglob("*"))
+               if f.is_file() and "__pycache__" not in f.parts]
+    assert len(shipped) > 20
+    for f in shipped + [SOURCE / "Snakefile"]:
+        copy = run.file(f.relative_to(SOURCE))
+        assert filecmp.cmp(f, copy, shallow=False), f
     assert run.file("results/REPORT.md").is_file()
 
 

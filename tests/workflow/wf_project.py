@@ -14,7 +14,7 @@ code's business: a config block plus three data files derived from DS (the
 forces of its stiffness sweep x 1.1; its cleat records and footprint table);
 roads ``1`` (the first 700 m of the measured road, 100 km/h) and ``G`` (a
 generated ISO 8608 class C profile, 60 and 90 km/h); one sprung mass, 520 kg.
-Nine simulations, 38 jobs.
+Nine simulations, 38 jobs (about 40 s on two idle cores).
 """
 
 from __future__ import annotations
