@@ -25,3 +25,16 @@ rule all:
     default_target: True
     input:
         FINAL,
+
+
+onstart:
+    # Snakemake 9 handles SIGTERM by taking its scheduler lock inside the signal handler: a
+    # SIGTERM that arrives while the scheduler holds that lock (choosing the next jobs, i.e.
+    # right after a job finished) deadlocks the run, which then hangs instead of stopping.
+    # Run the same handler in a thread, which waits for the lock (tests/workflow/test_resume.py).
+    import signal, threading
+
+    _on_sigterm = signal.getsignal(signal.SIGTERM)
+    if callable(_on_sigterm):
+        signal.signal(signal.SIGTERM, lambda *a: threading.Thread(
+            target=_on_sigterm, args=a, daemon=True).start())

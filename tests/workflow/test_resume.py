@@ -2,11 +2,11 @@
 
 One project copy goes through: ``snakemake --cores 2`` started and SIGTERM sent
 to its process group while the identification runs (snakemake and its jobs, as
-a terminal's Ctrl-C or a batch system's time limit would); the same command
-again, and SIGKILL to the group the moment the first simulation has written its
-output (nothing can clean up; the job is done but Snakemake has not recorded it
-yet, which leaves an "incomplete" marker on a complete file, and its directory
-lock stays); ``snakemake --unlock``; the same command to the end. After each
+a batch system's time limit or ``kill`` would); the same command again, and
+SIGKILL to the group the moment the first simulation has written its output
+(nothing can clean up; the job is done but Snakemake has not recorded it yet,
+which leaves an "incomplete" marker on a complete file, and its directory lock
+stays); ``snakemake --unlock``; the same command to the end. After each
 kill no file under results/ may be partial; at the end the tables must equal
 those of the uninterrupted reference run and nothing temporary may be left.
 
@@ -14,6 +14,10 @@ What Snakemake does (9.27), and what the tests pin down:
 
 - SIGTERM is graceful: Snakemake removes the outputs of the jobs killed with it,
   clears their markers, releases its lock and exits 1; the plain command resumes.
+  But Snakemake's SIGTERM handler takes the scheduler's lock: a SIGTERM arriving
+  while the scheduler chooses the next jobs (right after a job finished, which is
+  when this test sends it) deadlocked the run, 7 times in 8; the Snakefile's
+  ``onstart`` runs that handler in a thread instead.
 - SIGKILL leaves the lock: the plain command refuses to start (LockException,
   naming ``--unlock``) and changes nothing; after ``snakemake --unlock`` it
   resumes. Snakemake has no stale-lock detection, and ``nolock`` would drop the
@@ -25,6 +29,7 @@ What Snakemake does (9.27), and what the tests pin down:
 """
 
 import signal
+import subprocess
 import time
 
 import pytest
@@ -39,10 +44,14 @@ def _kill_when(project, ready, sig):
     proc = project.start()
     seen = wait_for(lambda: ready(project, proc), TIMEOUT, proc, poll=0.02)
     kill_group(proc, sig)
-    rc = proc.wait(timeout=TIMEOUT)
+    try:
+        rc, hung = proc.wait(timeout=120), False
+    except subprocess.TimeoutExpired:       # snakemake did not stop: end it, report it
+        kill_group(proc, signal.SIGKILL)
+        rc, hung = proc.wait(timeout=60), True
     # the group (snakemake and every job it started) is gone
     gone = wait_for(lambda: not group_alive(proc.pid), 60)
-    return dict(seen=seen, rc=rc, gone=gone, partial=partial_outputs(project),
+    return dict(seen=seen, rc=rc, hung=hung, gone=gone, partial=partial_outputs(project),
                 outputs=project.outputs(),
                 incomplete=project.incomplete_markers(), report=project.file("results/REPORT.md")
                 .exists(), output=proc.output.read_text())
@@ -76,6 +85,7 @@ def resumed(tmp_path_factory):
 def test_sigterm_stops_the_run_leaving_no_partial_output(resumed):
     s = resumed["term"]
     assert s["seen"], s["output"][-3000:]
+    assert not s["hung"], "snakemake hung after SIGTERM:\n" + s["output"][-3000:]
     assert s["rc"] != 0 and s["gone"]
     assert not s["report"]                      # stopped mid-run
     assert s["partial"] == {}
