@@ -201,7 +201,12 @@ class Project:
 
     # ------------------------------------------------------------------ results
     def file(self, rel):
+        """Path of ``rel`` (relative to the project root)."""
         return self.path / rel
+
+    def read(self, rel):
+        """Bytes of the file ``rel``."""
+        return (self.path / rel).read_bytes()
 
     def stray_files(self):
         """Temporary or partial files anywhere under results/ (e.g. atomic writers' ``.*.tmp``)."""
