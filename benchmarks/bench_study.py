@@ -18,9 +18,13 @@ Reported (stdout and ``--out``, default ``benchmarks/study_timing.md``):
 * where the time goes: per rule the number of jobs, the sum, mean and share
   of the job times in ``results/benchmarks/<rule>/*.tsv`` (first column,
   seconds; median over the warm runs);
-* CPU time of the whole run (user + system, all processes) and of
-  Snakemake's own process, and the load average before each run (other work on
-  the machine inflates the numbers: repeat when it is low).
+* when job slots were idle (Snakemake's start-up, the rules that ran alone,
+  e.g. the serial analysis tail), from the benchmark files' end times;
+* CPU time of the run (user + system, all its processes) and of Snakemake's
+  own process, and the CPU time other work on the machine used meanwhile
+  (``/proc/stat`` less the run's own; the load average before a run counts the
+  previous run's jobs). Other work inflates every number: repeat when it is
+  near zero.
 
 Exit status 1 if the median warm wall time is ``--limit`` (default 90 s) or
 more, 2 if a run fails.
@@ -123,6 +127,16 @@ def numba_cache_state(cache_dir):
     return len(list(Path(cache_dir).rglob("*.nbi"))) if Path(cache_dir).exists() else 0
 
 
+def machine_busy():
+    """CPU time [s] all processes of the machine have used so far (``/proc/stat``), or None."""
+    try:
+        fields = Path("/proc/stat").read_text().split("\n", 1)[0].split()[1:]
+    except OSError:
+        return None
+    user, nice, system, _idle, _iowait, irq, softirq, steal = map(int, fields[:8])
+    return (user + nice + system + irq + softirq + steal) / os.sysconf("SC_CLK_TCK")
+
+
 def run_once(proj, jobs, env, extra):
     """One clean run; return a dict of the measurements."""
     for d in ("results", ".snakemake"):
@@ -131,6 +145,7 @@ def run_once(proj, jobs, env, extra):
     own.unlink(missing_ok=True)
     code = _SNAKEMAKE.format(out=str(own))
     load = os.getloadavg()
+    busy0 = machine_busy()
     before = os.times()
     t_start = time.time()
     t0 = time.perf_counter()
@@ -139,14 +154,17 @@ def run_once(proj, jobs, env, extra):
     wall = time.perf_counter() - t0
     t_end = time.time()
     after = os.times()
+    busy1 = machine_busy()
     if proc.returncode != 0:
         sys.stderr.write(proc.stdout[-3000:] + proc.stderr[-6000:])
         raise SystemExit(f"snakemake failed in {proj} (exit {proc.returncode})")
     cpu = (after.children_user - before.children_user) + (after.children_system
                                                            - before.children_system)
     rules, spans = read_benchmarks(proj / "results")
+    # other work on the machine meanwhile: its CPU time less this run's
+    others = None if busy0 is None or busy1 is None else max(0.0, busy1 - busy0 - cpu)
     return dict(wall=wall, cpu=cpu, snakemake_cpu=float(own.read_text()), load=load,
-                rules=rules, timeline=timeline(spans, t_start, t_end, jobs))
+                others=others, rules=rules, timeline=timeline(spans, t_start, t_end, jobs))
 
 
 def rule_table(runs):
@@ -166,8 +184,9 @@ def rule_table(runs):
 def fmt_run(i, run, kind):
     la = "/".join(f"{v:.2f}" for v in run["load"])
     jobs = sum(len(v) for v in run["rules"].values())
+    oth = "?" if run["others"] is None else f"{run['others']:.1f} ({run['others'] / run['wall']:.2f})"
     return (f"| {i} | {kind} | {run['wall']:.1f} | {sum(map(sum, run['rules'].values())):.1f} "
-            f"| {run['cpu']:.1f} | {run['snakemake_cpu']:.1f} | {jobs} | {la} |")
+            f"| {run['cpu']:.1f} | {run['snakemake_cpu']:.1f} | {oth} | {jobs} | {la} |")
 
 
 def report(args, warm, cold, cache_note, started):
@@ -205,9 +224,10 @@ def report(args, warm, cold, cache_note, started):
         "",
         f"Numba cache: {cache_note}",
         "",
-        "| run | numba cache | wall [s] | sum of job times [s] | CPU, all processes [s] "
-        "| CPU, Snakemake itself [s] | jobs | load avg 1/5/15 min before |",
-        "|---|---|---|---|---|---|---|---|",
+        "| run | numba cache | wall [s] | sum of job times [s] | CPU of the run [s] "
+        "| CPU, Snakemake itself [s] | CPU of other work meanwhile [s] (cores) | jobs "
+        "| load avg 1/5/15 min before |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     i = 1
     if cold:
@@ -292,13 +312,14 @@ def main(argv=None):
         if not args.no_cold:
             print("cold run (empty numba cache) ...", flush=True)
             cold = run_once(proj, args.jobs, env, args.snakemake_args)
-            print(f"  wall {cold['wall']:.1f} s, load before {cold['load'][0]:.2f}", flush=True)
+            print(f"  wall {cold['wall']:.1f} s, other work {cold['others'] or 0:.1f} s CPU",
+                  flush=True)
         warm = []
         for i in range(args.runs):
             print(f"warm run {i + 1}/{args.runs} ...", flush=True)
             warm.append(run_once(proj, args.jobs, env, args.snakemake_args))
-            print(f"  wall {warm[-1]['wall']:.1f} s, load before {warm[-1]['load'][0]:.2f}",
-                  flush=True)
+            print(f"  wall {warm[-1]['wall']:.1f} s, other work {warm[-1]['others'] or 0:.1f} s "
+                  "CPU", flush=True)
         text, med = report(args, warm, cold, cache_note, started)
         print()
         print(text)
