@@ -9,6 +9,7 @@ study's summary, the hybrid tyre files) and the REPORT.md sections.
 
 import json
 import math
+import re
 
 import numpy as np
 import pandas as pd
@@ -147,3 +148,27 @@ def test_report_has_the_study_sections(run):
     assert "(studies/uncertainty/differences.md)" in text
     assert "(studies/attribution/attribution.md)" in text
     assert not math.isnan(float(ci.mean_pct))
+
+
+# "results/<path>": {"name": ..., "filename": ..., "labels": ..., "size": ..., "caption": "<p>..."
+_REPORT_ENTRY = re.compile(
+    r'"(results/[^"]+)": \{"name": "(?:[^"\\]|\\.)*", "filename": "(?:[^"\\]|\\.)*", '
+    r'"labels": (?:\{[^}]*\}|null), "size": "[^"]*", "caption": "((?:[^"\\]|\\.)*)"')
+
+
+def test_html_report_holds_every_figure_and_table_with_a_caption(run):
+    """``snakemake --report`` (issues 6, 8): main and study figures and tables, each captioned."""
+    result = run.run("--report", "report.html")
+    assert_ok(result)
+    entries = dict(_REPORT_ENTRY.findall(run.file("report.html").read_text()))
+    expected = sorted(str(p.relative_to(run.path)) for p in run.file("results").rglob("*")
+                      if p.suffix == ".png"
+                      or (p.suffix == ".csv" and p.parent.name in ("tables", "uncertainty",
+                                                                   "attribution")
+                          and p.name not in ("per_realisation.csv", "metrics.csv")))
+    assert "results/studies/uncertainty/intervals.png" in expected
+    assert "results/studies/attribution/attribution.csv" in expected
+    missing = [f for f in expected if f not in entries]
+    assert not missing, f"not in the HTML report: {missing}"
+    uncaptioned = [f for f, c in entries.items() if len(c.replace("<p>", "").strip()) < 40]
+    assert not uncaptioned, f"without a real caption: {uncaptioned}"

@@ -65,7 +65,9 @@ rule result_tables:
                            category="3 Results", subcategory="Tables",
                            labels={"table": "summary (Table 4.4)"}),
         summary_md="results/tables/summary.md",
-        stiffness="results/tables/total_stiffness.csv",
+        stiffness=report("results/tables/total_stiffness.csv",
+                         caption="../report/total_stiffness_table.rst", category="3 Results",
+                         subcategory="Tables", labels={"table": "total stiffness"}),
     params:
         **RESULT_GRID,
         **STIFFNESS,
