@@ -28,7 +28,7 @@ for name, path in zip(p.roads, snakemake.input.roads):
     psds[name], fits[name], profiles[name] = (n, G), (gd, letter), (x, z)
 
 io.write_csv(pd.DataFrame(rows, columns=["road", "scale", "length_m", "Gd_n0_m3", "iso_class"]),
-             snakemake.output.table)
+             snakemake.output.table, float_format="%.6g")  # canonical: 6 significant digits
 io.write_parquet(pd.concat(psd_rows, ignore_index=True).astype(
     {"road": "str", "n_cycles_per_m": "float64", "Gd_m3": "float64"}), snakemake.output.psd)
 first = p.roads[0]

@@ -61,7 +61,7 @@ io.write_text(st.uncertainty_markdown(table, len(p.realisations), roads, float(p
 io.write_csv(per_k.assign(sprung_mass_kg=[fmt_num(m) for m in per_k["sprung_mass_kg"]],
                           difference_pct=[fmt_value(v, 6) for v in per_k["difference_pct"]]),
              out.realisations)
-io.write_csv(roads_table, out.roads)
+io.write_csv(roads_table, out.roads, float_format="%.6g")
 figs.uncertainty_intervals(table, per_k, out.figure, confidence=float(p.confidence))
 for r in table.itertuples():
     log.info("%s at %g kg: measured %+.2f %%, mean %+.2f %% [%+.2f, %+.2f] over %d realisations",
