@@ -1,8 +1,9 @@
 """Shared plumbing of the Snakemake entry points (no physics here).
 
 ``setup(snakemake)`` sends log records to the rule's log file and to stderr,
-and turns an uncaught exception into one clear ``ERROR:`` line (bad input) or
-a logged traceback (a bug), exiting non-zero either way.
+turns an uncaught exception into one clear ``ERROR:`` line (bad input) or a
+logged traceback (a bug), exiting non-zero either way, and turns SIGTERM into
+``SystemExit`` so that no temporary file of an atomic writer is left behind.
 ``read_columns`` / ``write_columns`` move numeric Parquet columns without
 pandas (every job is a fresh process; ``import pandas`` costs ~0.5 s).
 ``mock_snakemake(rule, **wildcards)`` builds a job's ``snakemake`` object
@@ -10,6 +11,7 @@ from the Snakefile, so a script also runs outside Snakemake (debugging).
 """
 
 import logging
+import signal
 import sys
 from contextlib import contextmanager
 from pathlib import Path
@@ -42,7 +44,14 @@ def setup(snakemake):
         sys.exit(1)
 
     sys.excepthook = hook
+    # SIGTERM (Snakemake stopping, a batch system's time limit) as SystemExit, so the atomic
+    # writers remove their temporary files; Python's default would end the process at once
+    signal.signal(signal.SIGTERM, _terminate)
     return log
+
+
+def _terminate(signum, frame):
+    raise SystemExit(128 + signum)
 
 
 def read_columns(path, columns):

@@ -93,3 +93,36 @@ def test_atomic_write_leaves_nothing_on_failure(tmp_path):
     io.write_csv(pd.DataFrame({"a": [1.0]}), target)
     assert target.read_text() == "a\n1.0\n"
     assert [p.name for p in tmp_path.iterdir()] == ["out.csv"]
+
+
+# a script as Snakemake runs it: _helpers.setup(), then an atomic write that is interrupted
+_SCRIPT = """
+import sys, time
+from types import SimpleNamespace
+sys.path.insert(0, {scripts!r})
+from _helpers import setup
+from runflat.io import atomic_path
+setup(SimpleNamespace(log=[], rule="demo", wildcards={{}}))
+with atomic_path({out!r}) as tmp:
+    tmp.write_text("half")
+    print("writing", flush=True)
+    time.sleep(60)
+"""
+
+
+def test_sigterm_during_an_atomic_write_leaves_no_file(tmp_path):
+    """A job stopped by SIGTERM (Snakemake, a batch time limit) removes its temporary file."""
+    import signal
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    scripts = str(Path(__file__).resolve().parents[1] / "scripts")
+    out = tmp_path / "out" / "table.csv"
+    proc = subprocess.Popen([sys.executable, "-c", _SCRIPT.format(scripts=scripts, out=str(out))],
+                            stdout=subprocess.PIPE, text=True)
+    assert proc.stdout.readline().strip() == "writing"
+    assert [p.name for p in out.parent.iterdir()][0].startswith(".table.csv.")  # the temp file
+    proc.send_signal(signal.SIGTERM)
+    assert proc.wait(timeout=30) == 128 + signal.SIGTERM
+    assert list(out.parent.iterdir()) == []

@@ -14,6 +14,8 @@ What Snakemake does (9.27), and what the tests pin down:
 
 - SIGTERM is graceful: Snakemake removes the outputs of the jobs killed with it,
   clears their markers, releases its lock and exits 1; the plain command resumes.
+  The jobs turn SIGTERM into SystemExit (scripts/_helpers.setup), so their atomic
+  writers remove their temporary files too: nothing at all is left.
   But Snakemake's SIGTERM handler takes the scheduler's lock: a SIGTERM arriving
   while the scheduler chooses the next jobs (right after a job finished, which is
   when this test sends it) deadlocked the run, 7 times in 8; the Snakefile's
@@ -28,15 +30,19 @@ What Snakemake does (9.27), and what the tests pin down:
   ``profiles/default`` sets it, safe because every output is written atomically.
 """
 
+import re
 import signal
 import subprocess
 import time
+from pathlib import Path
 
 import pytest
 from wf_project import (TABLES, Project, differing, group_alive, kill_group, output_text,
                         partial_outputs, wait_for)
 
 TIMEOUT = 600
+#: name of an atomic writer's temporary file (runflat.io.atomic_path)
+WRITER_TMP = re.compile(r"\.(.+)\.[A-Za-z0-9_]+\.tmp")
 
 
 def _kill_when(project, ready, sig):
@@ -111,7 +117,11 @@ def test_sigkill_stops_the_run_leaving_no_partial_output(resumed):
     assert s["seen"], s["output"][-3000:]
     assert s["rc"] == -signal.SIGKILL and s["gone"]
     assert not s["report"]
-    assert s["partial"] == {}                   # atomic writes: complete or absent
+    # atomic writes: every file under its final name is complete. A job killed by SIGKILL
+    # mid-write cannot remove its hidden temporary file (".<name>.<random>.tmp"); that is
+    # allowed here, removed by the next write of that output, and checked gone at the end.
+    tmp = {f for f in s["partial"] if WRITER_TMP.fullmatch(Path(f).name)}
+    assert {f: w for f, w in s["partial"].items() if f not in tmp} == {}
 
 
 def test_after_sigkill_the_lock_is_named_and_nothing_is_touched(resumed):
