@@ -43,7 +43,7 @@ def planned_jobs(project):
     text = run.stdout + run.stderr
     if "Nothing to be done" in text:
         return {}
-    stats = text[text.index("Job stats:"):]
+    stats = text[text.index("Job stats:"):].split("\n\n", 1)[0]   # the first table only
     jobs = {m.group(1): int(m.group(2))
             for m in re.finditer(r"^(\w+)\s+(\d+)\s*$", stats, flags=re.M)}
     jobs.pop("total", None)
