@@ -9,7 +9,7 @@ import pytest
 
 from conftest import ROOT
 
-from runflat import comfort
+from runflat import comfort, spectral
 from runflat.io import InputError
 from runflat.stiffness import deflection_at_load, force
 
@@ -99,15 +99,15 @@ def test_comfort_index_of_a_sine(f0, estimator):
     a = 0.8
     x = _sine(a, f0, duration=33.3)          # 33.3 s: f0 T is not an integer for most f0
     if estimator == "periodogram":
-        f, s = comfort.periodogram_psd(x, FS)
+        f, s = spectral.periodogram_psd(x, FS)
     else:
-        f, s = comfort.welch_psd(x, FS, SEG)
+        f, s = spectral.welch_psd(x, FS, SEG)
     expected = a / np.sqrt(2.0) * comfort.wk_weighting(f0)
     assert comfort.comfort_index(f, s, (0.5, 80.0)) == pytest.approx(expected, rel=0.005)
 
 
 def test_comfort_index_ignores_content_outside_band():
-    for est in (lambda x: comfort.periodogram_psd(x, FS), lambda x: comfort.welch_psd(x, FS, SEG)):
+    for est in (lambda x: spectral.periodogram_psd(x, FS), lambda x: spectral.welch_psd(x, FS, SEG)):
         f, s = est(_sine(1.0, 120.0, duration=40.0))
         assert comfort.comfort_index(f, s, (0.5, 80.0)) < 1e-3 * comfort.wk_weighting(120.0)
         # widening the band to 130 Hz takes the sine in with its weight
@@ -119,21 +119,21 @@ def test_band_integral_of_flat_psd_counts_partial_bins():
     f = np.arange(0, 4001) * 0.125                # 0 ... 500 Hz
     s = np.full_like(f, 2.0)
     # band edges not on bin edges: the integral is S0 * (hi - lo) exactly
-    assert comfort.band_integral(f, s, (0.5, 80.0)) == pytest.approx(2.0 * 79.5, rel=1e-12)
-    assert comfort.band_integral(f, s, (0.31, 7.77)) == pytest.approx(2.0 * 7.46, rel=1e-12)
+    assert spectral.band_integral(f, s, (0.5, 80.0)) == pytest.approx(2.0 * 79.5, rel=1e-12)
+    assert spectral.band_integral(f, s, (0.31, 7.77)) == pytest.approx(2.0 * 7.46, rel=1e-12)
     # whole axis: the Parseval sum sum(S) df, also when the band is given as 0 ... f_max
     # (the 0 Hz bin of a one-sided PSD counts with its whole df)
-    assert comfort.band_integral(f, s) == pytest.approx(2.0 * 0.125 * f.size, rel=1e-12)
-    assert comfort.band_integral(f, s, (0.0, f[-1])) == pytest.approx(
-        comfort.band_integral(f, s), rel=1e-12)
+    assert spectral.band_integral(f, s) == pytest.approx(2.0 * 0.125 * f.size, rel=1e-12)
+    assert spectral.band_integral(f, s, (0.0, f[-1])) == pytest.approx(
+        spectral.band_integral(f, s), rel=1e-12)
     x = _coloured_noise(20.0, 8) + 0.3
-    fp, sp = comfort.periodogram_psd(x, FS)
-    assert comfort.band_integral(fp, sp, (0.0, FS / 2)) == pytest.approx(np.var(x), rel=1e-9)
+    fp, sp = spectral.periodogram_psd(x, FS)
+    assert spectral.band_integral(fp, sp, (0.0, FS / 2)) == pytest.approx(np.var(x), rel=1e-9)
     # a weight enters squared; it is constant over a bin, so the step of this
     # one (weight 0.5 below the 10 Hz bin, 1 from it on) lies at the bin edge 9.9375 Hz
     w = np.where(f < 10.0, 0.5, 1.0)
     edge = 10.0 - 0.0625
-    assert comfort.band_integral(f, s, (2.0, 20.0), weight=w) == pytest.approx(
+    assert spectral.band_integral(f, s, (2.0, 20.0), weight=w) == pytest.approx(
         2.0 * ((edge - 2.0) * 0.25 + (20.0 - edge)), rel=1e-12)
 
 
@@ -153,8 +153,8 @@ def _coloured_noise(duration, seed, body=2.0, hop=0.7, white=0.05):
 def test_parseval_periodogram_rms_equals_time_rms(duration, seed):
     """The PSD the comfort index uses integrates to the record's mean square."""
     x = _coloured_noise(duration, seed)
-    f, s = comfort.periodogram_psd(x, FS)
-    assert comfort.rms_from_psd(f, s) == pytest.approx(comfort.rms(x), rel=1e-9)
+    f, s = spectral.periodogram_psd(x, FS)
+    assert spectral.rms_from_psd(f, s) == pytest.approx(comfort.rms(x), rel=1e-9)
     # and the weighted integral equals the RMS of the record filtered by W_k in
     # the frequency domain (the standard's time-domain definition)
     X = np.fft.rfft(x)
@@ -168,18 +168,18 @@ def test_parseval_periodogram_rms_equals_time_rms(duration, seed):
 def test_parseval_welch_rms_equals_time_rms(seed):
     """Welch PSD scaling (density, one-sided): its RMS is the time RMS within 1 %."""
     x = _coloured_noise(140.0, seed, body=1.0, hop=1.0, white=0.3)
-    f, s = comfort.welch_psd(x, FS, SEG)
-    assert comfort.rms_from_psd(f, s) == pytest.approx(comfort.rms(x), rel=0.01)
+    f, s = spectral.welch_psd(x, FS, SEG)
+    assert spectral.rms_from_psd(f, s) == pytest.approx(comfort.rms(x), rel=0.01)
 
 
 def test_parseval_for_sum_of_sines():
     x = _sine(1.0, 1.3) + _sine(0.5, 11.0, phase=1.0) + _sine(0.2, 47.0, phase=2.0)
     exact = np.sqrt((1.0 ** 2 + 0.5 ** 2 + 0.2 ** 2) / 2.0)
     assert comfort.rms(x) == pytest.approx(exact, rel=1e-3)
-    for f, s in (comfort.welch_psd(x, FS, SEG), comfort.periodogram_psd(x, FS)):
-        assert comfort.rms_from_psd(f, s) == pytest.approx(exact, rel=0.005)
+    for f, s in (spectral.welch_psd(x, FS, SEG), spectral.periodogram_psd(x, FS)):
+        assert spectral.rms_from_psd(f, s) == pytest.approx(exact, rel=0.005)
         # the band-limited RMS picks the 11 Hz line only
-        assert comfort.rms_from_psd(f, s, (5.0, 20.0)) == pytest.approx(0.5 / np.sqrt(2), rel=0.005)
+        assert spectral.rms_from_psd(f, s, (5.0, 20.0)) == pytest.approx(0.5 / np.sqrt(2), rel=0.005)
 
 
 def test_welch_psd_is_the_mean_of_half_overlapping_hann_periodograms():
@@ -196,19 +196,19 @@ def test_welch_psd_is_the_mean_of_half_overlapping_hann_periodograms():
         p[1:-1] *= 2.0                        # one-sided; n even: 0 Hz and Nyquist once
         P.append(p)
     assert len(P) == 4                       # 0, 4, 8, 12 s
-    f, s = comfort.welch_psd(x, FS, SEG)
+    f, s = spectral.welch_psd(x, FS, SEG)
     np.testing.assert_allclose(f, np.arange(n // 2 + 1) / SEG, rtol=1e-12)
     np.testing.assert_allclose(s, np.mean(P, axis=0), rtol=1e-9, atol=0)
 
 
 def test_welch_psd_resolution_and_errors():
-    f, s = comfort.welch_psd(_sine(1.0, 5.0, duration=20.0), FS, SEG)
+    f, s = spectral.welch_psd(_sine(1.0, 5.0, duration=20.0), FS, SEG)
     assert f[1] - f[0] == pytest.approx(1.0 / SEG)
     assert f[-1] == pytest.approx(FS / 2)
     with pytest.raises(ValueError, match="shorter than the Welch segment"):
-        comfort.welch_psd(np.zeros(int(5 * FS)), FS, SEG)
+        spectral.welch_psd(np.zeros(int(5 * FS)), FS, SEG)
     with pytest.raises(ValueError, match="non-finite"):
-        comfort.welch_psd(np.full(int(10 * FS), np.nan), FS, SEG)
+        spectral.welch_psd(np.full(int(10 * FS), np.nan), FS, SEG)
 
 
 def test_rms_and_liftoff_fraction():
@@ -262,7 +262,7 @@ def test_comfort_index_is_the_rms_of_the_weighted_record_not_welch():
     ref = comfort.rms(y)
     m, _ = comfort.run_metrics(_series(x), FS, SEG)
     assert m["comfort_index"] == pytest.approx(ref, rel=1e-12)
-    welch = comfort.comfort_index(*comfort.welch_psd(x, FS, SEG))
+    welch = comfort.comfort_index(*spectral.welch_psd(x, FS, SEG))
     assert abs(welch / ref - 1) > 0.015
 
 
@@ -275,7 +275,7 @@ def test_comfort_band_edges_are_half_and_eighty_hertz(f0, inside):
     (to 1e-9), just outside does not (below 1e-9 of it)."""
     x = _sine(0.7, f0, duration=40.0, phase=0.0)
     full = 0.7 / np.sqrt(2.0) * comfort.wk_weighting(f0)
-    f, s = comfort.periodogram_psd(x, FS)
+    f, s = spectral.periodogram_psd(x, FS)
     m, _ = comfort.run_metrics(_series(x), FS, SEG)
     for a_w in (comfort.comfort_index(f, s), m["comfort_index"]):
         if inside:

@@ -3,7 +3,7 @@
 The analysis of one simulation reduces its time series to
 
 * Welch power spectral densities of the three body accelerations
-  (:func:`welch_psd`);
+  (:func:`~runflat.spectral.welch_psd`);
 * the **comfort index** of ISO 2631-1:1997, the frequency-weighted RMS of the
   vertical c.o.g. acceleration, ``a_w = sqrt( int W_k(f)^2 S_a(f) df )`` over
   0.5--80 Hz (:func:`comfort_index`), with ``W_k`` built from the transfer
@@ -22,9 +22,9 @@ Conventions
 PSDs are one-sided densities [unit^2/Hz] with the record (or segment) mean
 removed, so that ``sum(S) * df`` is a mean square. Two estimators are used:
 
-* :func:`welch_psd` (``scipy.signal.welch``, Hann window, 50 % overlap): the
+* :func:`~runflat.spectral.welch_psd` (Hann window, 50 % overlap): the
   smooth spectra stored in ``psd.parquet`` and plotted;
-* :func:`periodogram_psd` (one boxcar segment = the whole record): the PSD
+* :func:`~runflat.spectral.periodogram_psd` (one boxcar segment = the whole record): the PSD
   the **comfort index** is integrated from. ``sum(W_k^2 P) df`` over the
   whole-record periodogram is exactly the mean square of the W_k-filtered
   record, i.e. the time-domain definition of ISO 2631-1 (its Eq. 1), and it is
@@ -34,10 +34,8 @@ removed, so that ``sum(S) * df`` is a mean square. Two estimators are used:
   from the record's mean square by about 2 %, on records of 80 s and more by
   well under 1 %.
 
-A band integral (:func:`band_integral`) gives each frequency bin the power
-``S_k df`` spread evenly over the bin ``[f_k - df/2, f_k + df/2]`` (clipped to
-the ends of the frequency axis) and counts the part of it inside the band;
-over the whole axis it is exactly the Parseval sum.
+The estimators and the Parseval-consistent band integral are those of
+:mod:`runflat.spectral`.
 """
 
 from __future__ import annotations
@@ -46,6 +44,8 @@ import json
 
 import numpy as np
 
+from runflat.spectral import bin_fractions, periodogram_psd, welch_psd
+
 __all__ = [
     "WK_PARAMETERS",
     "RUN_COLUMNS",
@@ -53,10 +53,6 @@ __all__ = [
     "METRIC_COLUMNS",
     "weighting_transfer",
     "wk_weighting",
-    "welch_psd",
-    "periodogram_psd",
-    "band_integral",
-    "rms_from_psd",
     "comfort_index",
     "rms",
     "liftoff_fraction",
@@ -175,131 +171,8 @@ def wk_weighting(f_Hz):
 
 
 # --------------------------------------------------------------------------- #
-# spectra and integrals
+# comfort index, RMS, lift-off, stiffness
 # --------------------------------------------------------------------------- #
-def welch_psd(x, sample_rate_Hz, segment_s):
-    """One-sided Welch PSD (Hann window, 50 % overlap, segment mean removed).
-
-    Parameters
-    ----------
-    x : array_like
-        Signal sampled at ``sample_rate_Hz``, e.g. an acceleration [m/s^2].
-    sample_rate_Hz : float
-        Sample rate [Hz].
-    segment_s : float
-        Segment length [s]; the frequency resolution is ``1/segment_s`` [Hz].
-
-    Returns
-    -------
-    f_Hz : numpy.ndarray
-        Frequencies 0, df, ..., sample_rate_Hz/2 [Hz].
-    psd : numpy.ndarray
-        Power spectral density [unit^2/Hz].
-
-    Raises
-    ------
-    ValueError
-        If the signal is shorter than one segment or not finite.
-    """
-    from scipy.signal import welch
-
-    x = np.asarray(x, dtype=float)
-    nperseg = int(round(segment_s * sample_rate_Hz))
-    if nperseg < 8:
-        raise ValueError(f"Welch segment of {segment_s:g} s at {sample_rate_Hz:g} Hz "
-                         f"has only {nperseg} samples")
-    if x.size < nperseg:
-        raise ValueError(f"signal of {x.size / sample_rate_Hz:g} s is shorter than the "
-                         f"Welch segment of {segment_s:g} s (analysis.welch_segment_s)")
-    if not np.all(np.isfinite(x)):
-        raise ValueError("signal holds non-finite values")
-    return welch(x, fs=sample_rate_Hz, window="hann", nperseg=nperseg,
-                 noverlap=nperseg // 2, detrend="constant", scaling="density")
-
-
-def periodogram_psd(x, sample_rate_Hz):
-    """One-sided periodogram of the whole record (boxcar window, mean removed).
-
-    Parameters
-    ----------
-    x : array_like
-        Signal [unit] sampled at ``sample_rate_Hz``.
-    sample_rate_Hz : float
-        Sample rate [Hz].
-
-    Returns
-    -------
-    f_Hz : numpy.ndarray
-        Frequencies 0, 1/T, 2/T, ... [Hz] (``T`` = record length).
-    psd : numpy.ndarray
-        Power spectral density [unit^2/Hz]; ``sum(psd) * df`` equals the mean
-        square of ``x - mean(x)`` to rounding.
-
-    Raises
-    ------
-    ValueError
-        If the signal has fewer than 16 samples or is not finite.
-    """
-    from scipy.signal import periodogram
-
-    x = np.asarray(x, dtype=float)
-    if x.size < 16:
-        raise ValueError(f"signal of {x.size} samples is too short for a spectrum")
-    if not np.all(np.isfinite(x)):
-        raise ValueError("signal holds non-finite values")
-    return periodogram(x, fs=sample_rate_Hz, window="boxcar", detrend="constant",
-                       scaling="density")
-
-
-def _bin_fractions(f_Hz, band_Hz):
-    """Fraction of each bin's power that lies inside ``band_Hz`` (see module notes)."""
-    f = np.asarray(f_Hz, dtype=float)
-    if f.size < 2:
-        raise ValueError("need at least two frequency bins")
-    df = f[1] - f[0]
-    lo_edge = np.maximum(f - df / 2.0, f[0])
-    hi_edge = np.minimum(f + df / 2.0, f[-1])
-    width = hi_edge - lo_edge
-    if band_Hz is None:
-        return np.ones_like(f), df
-    lo, hi = float(band_Hz[0]), float(band_Hz[1])
-    if not lo < hi:
-        raise ValueError(f"band {band_Hz} needs low < high")
-    inside = np.clip(np.minimum(hi_edge, hi) - np.maximum(lo_edge, lo), 0.0, None)
-    return inside / width, df
-
-
-def band_integral(f_Hz, psd, band_Hz=None, weight=None):
-    """``int weight(f)^2 S(f) df`` over a band, Parseval-consistent.
-
-    Parameters
-    ----------
-    f_Hz : array_like
-        Equally spaced frequencies starting at 0 [Hz] (as from :func:`welch_psd`).
-    psd : array_like
-        One-sided PSD [unit^2/Hz].
-    band_Hz : (float, float) or None
-        Integration band [Hz]; ``None`` integrates the whole axis.
-    weight : array_like or None
-        Weighting factor at ``f_Hz`` [-] (e.g. :func:`wk_weighting`); 1 if None.
-
-    Returns
-    -------
-    float
-        The (weighted) mean square in the band [unit^2].
-    """
-    frac, df = _bin_fractions(f_Hz, band_Hz)
-    s = np.asarray(psd, dtype=float)
-    if weight is not None:
-        s = s * np.asarray(weight, dtype=float) ** 2
-    return float(np.sum(s * frac) * df)
-
-
-def rms_from_psd(f_Hz, psd, band_Hz=None):
-    """RMS [unit] of the signal content in a band, ``sqrt(int S df)``."""
-    return float(np.sqrt(band_integral(f_Hz, psd, band_Hz)))
-
-
 def comfort_index(f_Hz, psd_acc, band_Hz=(0.5, 80.0)):
     """ISO 2631-1 comfort index ``a_w = sqrt( int W_k(f)^2 S_a(f) df )`` (MODEL.md section 7).
 
@@ -318,7 +191,7 @@ def comfort_index(f_Hz, psd_acc, band_Hz=(0.5, 80.0)):
         Frequency-weighted RMS acceleration [m/s^2].
     """
     f = np.asarray(f_Hz, dtype=float)
-    frac, df = _bin_fractions(f, band_Hz)
+    frac, df = bin_fractions(f, band_Hz)
     sel = frac > 0                      # W_k only where it is needed (long records: many bins)
     s = np.asarray(psd_acc, dtype=float)[sel]
     return float(np.sqrt(np.sum(s * wk_weighting(f[sel]) ** 2 * frac[sel]) * df))

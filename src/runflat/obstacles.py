@@ -454,7 +454,8 @@ def obstacle_metrics(series, sample_rate_Hz, unsprung_mass_front_kg, unsprung_ma
         ``rms_acc_cog``, ``comfort_index`` [m/s^2], ``rms_dyn_load_front_N``,
         ``rms_dyn_load_rear_N`` [N], then :data:`PEAK_COLUMNS`.
     """
-    from runflat.comfort import comfort_index, periodogram_psd, rms
+    from runflat.comfort import comfort_index, rms
+    from runflat.spectral import periodogram_psd
 
     m = {
         "rms_acc_cog": rms(np.asarray(series["acc_cog"], dtype=float)),

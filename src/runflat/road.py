@@ -173,7 +173,7 @@ def displacement_psd(z, dx, segment_m):
     ValueError
         If ``dx`` is not positive or the road is shorter than one segment.
     """
-    from scipy.signal import welch
+    from runflat.spectral import welch
 
     z = np.asarray(z, dtype=float)
     if not dx > 0:
@@ -185,8 +185,7 @@ def displacement_psd(z, dx, segment_m):
     if z.size < nseg:
         raise ValueError(f"road of {(z.size - 1) * dx:g} m is shorter than one Welch segment "
                          f"of {segment_m:g} m")
-    n, G = welch(z, fs=1.0 / dx, window="hann", nperseg=nseg, noverlap=nseg // 2,
-                 detrend="constant", scaling="density")
+    n, G = welch(z, 1.0 / dx, nseg)
     return n[1:], G[1:]
 
 
