@@ -1,6 +1,6 @@
 # Stage 2: roads (MODEL.md section 6) and the effective road input per tyre (section 3).
 #   prepare_road    one road profile: measured file (scaled) or ISO 8608 random profile
-#   write_road_crg  the same profile as an OpenCRG file (results/roads/road<N>.crg)
+#   write_road_crg  every road profile as an OpenCRG file (results/roads/road<N>.crg), one job
 #   analyse_roads   ISO 8608 PSD, G_d(n0) and class of every grid road + figures
 #   basic_curve     the basic curve of one tyre's cam over one road (grid_point job size;
 #                   by default the simulate job of that tyre and road computes it)
@@ -34,18 +34,23 @@ rule prepare_road:
 
 
 rule write_road_crg:
-    """The road profile as an ASAM OpenCRG file, to drive the same road in another tool."""
+    """Every road profile of the study as an ASAM OpenCRG file, to drive it in another tool.
+
+    One job for all roads: each file takes ~0.03 s, a job's start-up ~0.3 s, and no rule
+    reads the .crg files (an edited road rewrites them all, reruns nothing else).
+    """
     input:
-        "results/roads/road{road}.parquet",
+        expand("results/roads/road{road}.parquet", road=ROADS + OBSTACLES),
     output:
-        "results/roads/road{road}.crg",
+        expand("results/roads/road{road}.crg", road=ROADS + OBSTACLES),
     params:
+        roads=ROADS + OBSTACLES,
         fmt="KDBI",  # binary float64: every reader gets the heights written, bit for bit
         half_width_m=1.0,  # long sections at v = -1, 0, +1 m carry the same heights
     log:
-        "results/logs/write_road_crg/{road}.log",
+        "results/logs/write_road_crg/all.log",
     benchmark:
-        "results/benchmarks/write_road_crg/{road}.tsv"
+        "results/benchmarks/write_road_crg/all.tsv"
     conda:
         "../envs/runflat.yaml"
     script:
