@@ -142,7 +142,7 @@ simulation:
   sample_rate_Hz: 1000       # output sample rate
   lead_in_m: 30.0            # distance driven before statistics start (start-up transient)
   keep_series: false         # also write the per-run time series (results/runs/)
-  job_size: tyre_road        # one job per tyre x road; grid_point: one per grid point (cluster)
+  job_size: tyre             # one job per tyre; tyre_road: per tyre x road; grid_point: per grid point (cluster)
 
 # ---------------------------------------------------------------- analysis -----
 analysis:

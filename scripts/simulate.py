@@ -1,8 +1,9 @@
 """One simulation job: grid points of one tyre, each integrated and reduced to its metrics.
 
 The job's grid points (``params.points``: road, speed, mass, and the run file when the
-series are kept) are all those of one tyre on one road (``simulation.job_size:
-tyre_road``, the basic curve computed here from the road), one grid point
+series are kept) are all those of one tyre on every grid road (``simulation.job_size:
+tyre``, the default) or on one road (``tyre_road``), the basic curves computed here from
+the roads and each road's runs written to that road's files, one grid point
 (``grid_point``, the basic curve from the ``basic_curve`` rule), or one tyre on a batch
 of road realisations (the uncertainty study). Each run is reduced in-process by
 ``runflat.comfort.analyse_series``; the job writes the metrics rows and PSD frames of
@@ -17,7 +18,8 @@ obstacle record is a few seconds) and the series its figure draws.
 if "snakemake" not in globals():  # run by hand (debugging): this job's snakemake object
     from _helpers import mock_snakemake
 
-    snakemake = mock_snakemake("simulate", tyre="MP", road="1")
+    # the default job size (tyre); with simulation.job_size: tyre_road add road="1"
+    snakemake = mock_snakemake("simulate", tyre="MP")
 
 from _helpers import read_columns, setup, write_columns  # noqa: E402
 
@@ -44,6 +46,18 @@ if durability:
     slopes, n_ref = check_parameters(durability["wohler_slopes"],
                                      durability["n_ref_cycles_per_km"])
 
+
+def by_road(files):
+    """The output ``files`` of one kind by road: ``{None: file}`` if one file takes every road.
+
+    A ``tyre`` job has one file of each kind per road (those a ``tyre_road`` job writes).
+    """
+    files = [files] if isinstance(files, str) else list(files)
+    if len(files) == 1:
+        return {None: files[0]}
+    return dict(zip(map(str, p.roads), files, strict=True))
+
+
 # basic curves of the job's roads: read (grid_point) or computed from the road profile
 curves = {}
 if "basic_curve" in inp.keys():
@@ -60,8 +74,9 @@ else:
         log.info("%s on road %s: cam a_e = %.4f m, b_e = %.4f m, c_e = %.4f; max(B - z) = %.3g m",
                  tyre.code, road, *tyre.cam, float((B - z).max()))
     if "basic_curve" in out.keys():
-        x, B = curves[str(p.roads[0])]
-        write_columns({"x_m": x, "basic_m": B}, out.basic_curve)
+        for road, path in by_road(out.basic_curve).items():
+            x, B = curves[road or str(p.roads[0])]
+            write_columns({"x_m": x, "basic_m": B}, path)
 
 obstacle = "peaks" in out.keys()  # an obstacle job (obstacles.smk)
 if obstacle:
@@ -135,16 +150,27 @@ if obstacle:
     log.info("%d obstacle runs of tyre %s reduced to peak values", len(rows), tyre.code)
 else:
     columns = list(METRIC_COLUMNS) + (durability_columns(slopes) if durability else [])
-    io.write_parquet(pd.DataFrame(rows, columns=columns), out.metrics)
+    roads_of_runs = [str(pt["road"]) for pt in p.points]
+
+    def write_by_road(files, frames, write):
+        for road, path in by_road(files).items():
+            write([f for f, r in zip(frames, roads_of_runs) if road in (None, r)], path)
+
+    write_by_road(out.metrics, rows,
+                  lambda part, path: io.write_parquet(pd.DataFrame(part, columns=columns), path))
     if durability:
         from runflat.durability import SPECTRUM_KEY
 
-        spec = pd.concat(spectra, ignore_index=True)
-        io.write_parquet(spec[SPECTRUM_KEY + [c for c in spec.columns if c not in SPECTRUM_KEY]],
-                         out.spectra)
+        def write_spectra(part, path):
+            spec = pd.concat(part, ignore_index=True)
+            io.write_parquet(spec[SPECTRUM_KEY + [c for c in spec.columns if c not in SPECTRUM_KEY]],
+                             path)
+
+        write_by_road(out.spectra, spectra, write_spectra)
         log.info("durability: %d runs rainflow counted (k = %s) in %.3f s (%.3f s CPU)",
                  len(rows), ", ".join(f"{k:g}" for k in slopes), *t_durability)
     if "psd" in out.keys():
-        io.write_parquet(pd.concat(psds, ignore_index=True), out.psd)
+        write_by_road(out.psd, psds,
+                      lambda part, path: io.write_parquet(pd.concat(part, ignore_index=True), path))
     log.info("%d runs of tyre %s reduced to metrics%s", len(rows), tyre.code,
              " and PSDs" if "psd" in out.keys() else "")

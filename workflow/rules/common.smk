@@ -42,7 +42,7 @@ GRID = grid_table()
 FINAL = []
 
 
-JOB_SIZE = config["simulation"].get("job_size", "tyre_road")  # docs/topics/job_sizes.md
+JOB_SIZE = config["simulation"].get("job_size", "tyre")  # docs/topics/job_sizes.md
 KEEP_SERIES = bool(config["simulation"]["keep_series"])
 # run-flat flag of every tyre a simulation job may see (studies.smk adds its hybrid tyres)
 RUN_FLAT_OF = {t: bool(b["run_flat"]) for t, b in config["tyres"].items()}
@@ -70,11 +70,11 @@ def reduced_files(grid, kind):
     """The simulation jobs' metrics (kind "metrics") or PSD ("psd") files covering `grid`.
 
     `grid`: records with tyre, road, speed, mass (file-name labels); one file per job, in
-    order of first use (a tyre_road job covers all speeds and masses of its tyre and road).
+    order of first use (each tyre x road's file holds all its speeds and masses).
     """
     files = []
     for g in grid:
-        if JOB_SIZE == "tyre_road":
+        if JOB_SIZE != "grid_point":  # tyre, tyre_road: a file per tyre x road
             f = f"results/reduced/{g['tyre']}_road{g['road']}_{kind}.parquet"
         else:
             f = f"results/reduced/{g['mass']}kg/{g['tyre']}_road{g['road']}_{g['speed']}kmh_{kind}.parquet"
@@ -91,7 +91,7 @@ def series_outputs(grid):
     """
     out = []
     for g in grid:
-        if JOB_SIZE == "tyre_road":
+        if JOB_SIZE != "grid_point":
             f = f"results/runs/{g['tyre']}_road{g['road']}"
         else:
             f = series_file(g["tyre"], g["road"], g["speed"], g["mass"])

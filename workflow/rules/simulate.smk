@@ -1,16 +1,21 @@
 # Stage 3: the half-vehicle simulations (MODEL.md sections 1-4), reduced in the job that ran
 # them (docs/topics/job_sizes.md). `simulation.job_size` says what one job integrates:
-#   tyre_road   (default) one job per tyre x road: its basic curve and every speed and sprung
-#               mass (16 jobs for the shipped grid; the start-up is paid once per job)
+#   tyre        (default) one job per tyre: every grid road, speed and sprung mass, and the
+#               basic curves (4 jobs for the shipped grid; the start-up is paid once per tyre)
+#   tyre_road   one job per tyre x road (16), the same files; an edited road reruns only its
+#               own jobs
 #   grid_point  one job per tyre x road x speed x mass (64), the basic curve from the
 #               basic_curve rule: many short jobs, for a cluster executor with many slots
-# Either way each run is reduced to its metrics row and PSD frame inside the job
-# (runflat.comfort.analyse_series), the row extended by the durability columns and a
-# load-range spectra frame (runflat.durability.analyse_run); analyse_runs only joins the
-# per-job files. The run's
-# time series are written only with `simulation.keep_series: true` (results/runs/).
+# Each writes the files of one tyre x road (tyre, tyre_road) or grid point, so the analysis
+# is the same for all three. Either way each run is reduced to its metrics row and PSD frame
+# inside the job (runflat.comfort.analyse_series), the row extended by the durability
+# columns and a load-range spectra frame (runflat.durability.analyse_run); analyse_runs only
+# joins the per-job files. The run's time series are written only with
+# `simulation.keep_series: true` (results/runs/).
 #   compile_kernel  compiles the numba kernel into its cache once, before any simulation job,
 #                   so no two jobs pay the compilation at the same time
+import re
+
 # what the integration depends on (keep_series and job_size decide only which files are written)
 SIMULATION = {k: v for k, v in config["simulation"].items() if k not in ("keep_series", "job_size")}
 # what the in-job reduction depends on (analysis settings not listed here rerun the analysis only)
@@ -45,10 +50,54 @@ rule compile_kernel:
         "../../scripts/compile_kernel.py"
 
 
-if JOB_SIZE == "tyre_road":
+def _reduced_by_road(kind, roads):
+    """Outputs of kind `kind` of one tyre's job over `roads` (the tyre_road file names)."""
+    return [f"results/reduced/{{tyre}}_road{r}_{kind}.parquet" for r in roads]
+
+
+if JOB_SIZE == "tyre":
 
     rule simulate:
+        """Every grid road, speed and sprung mass of one tyre: basic curves, metrics, PSDs."""
+        input:
+            kernel=KERNEL,
+            tyre="results/tyres/{tyre}.json",
+            roads=[f"results/roads/road{r}.parquet" for r in ROADS],
+        output:
+            metrics=_reduced_by_road("metrics", ROADS),
+            psd=_reduced_by_road("psd", ROADS),
+            spectra=_reduced_by_road("spectra", ROADS),
+            basic_curve=[f"results/basic_curves/{{tyre}}_road{r}.parquet" for r in ROADS],
+            **({"series": [directory(f"results/runs/{{tyre}}_road{r}") for r in ROADS]}
+               if KEEP_SERIES else {}),
+        wildcard_constraints:
+            tyre="[A-Za-z][A-Za-z0-9]*",  # a tyre code (schema), never "<code>_road<N>"
+        params:
+            vehicle=config["vehicle"],
+            simulation=SIMULATION,
+            analysis=RUN_ANALYSIS,
+            durability=DURABILITY,
+            roads=ROADS,
+            points=lambda w: [pt for r in ROADS for pt in sim_points(w.tyre, r)],
+            run_flat=lambda w: RUN_FLAT_OF[w.tyre],
+        log:
+            "results/logs/simulate/{tyre}.log",
+        benchmark:
+            "results/benchmarks/simulate/{tyre}.tsv"
+        conda:
+            "../envs/runflat.yaml"
+        script:
+            "../../scripts/simulate.py"
+
+
+if JOB_SIZE in ("tyre", "tyre_road"):
+
+    # tyre_road: every road; tyre: only the roads of the optional studies (EXTRA_ROADS, e.g.
+    # the published comparison's fitted roads), which are not grid roads
+    rule:
         """Every speed and sprung mass of one tyre on one road, its basic curve, metrics and PSDs."""
+        name:
+            "simulate" if JOB_SIZE == "tyre_road" else "simulate_tyre_road"
         input:
             kernel=KERNEL,
             tyre="results/tyres/{tyre}.json",
@@ -59,6 +108,10 @@ if JOB_SIZE == "tyre_road":
             spectra="results/reduced/{tyre}_road{road}_spectra.parquet",
             basic_curve="results/basic_curves/{tyre}_road{road}.parquet",
             **({"series": directory("results/runs/{tyre}_road{road}")} if KEEP_SERIES else {}),
+        wildcard_constraints:
+            # job_size tyre: any road name (schema: letters and digits) but a grid road's
+            **({"road": "(?!(?:" + "|".join(map(re.escape, ROADS)) + ")(?![A-Za-z0-9]))[A-Za-z0-9]+"}
+               if JOB_SIZE == "tyre" else {}),
         params:
             vehicle=config["vehicle"],
             simulation=SIMULATION,
@@ -76,7 +129,7 @@ if JOB_SIZE == "tyre_road":
         script:
             "../../scripts/simulate.py"
 
-else:
+if JOB_SIZE == "grid_point":
 
     rule simulate:
         """One grid point: RK4 half-vehicle over the tyre's basic curve, its metrics and PSDs."""

@@ -447,13 +447,15 @@ properties:
         type: boolean
       job_size:
         description: >-
-          What one simulation job integrates (docs/topics/job_sizes.md). tyre_road (default):
-          every speed and sprung mass of one tyre on one road, with its basic curve, in one
-          process (start-up paid once; right for a workstation). grid_point: one job per
-          tyre x road x speed x mass (many short jobs, for a cluster with many slots).
+          What one simulation job integrates (docs/topics/job_sizes.md). tyre (default):
+          every grid road, speed and sprung mass of one tyre, with its basic curves, in one
+          process (start-up paid once per tyre; right for a workstation). tyre_road: one job
+          per tyre x road (an edited road reruns only its own jobs). grid_point: one job per
+          tyre x road x speed x mass (many short jobs, for a cluster with many slots). All
+          three write the same files and give the same results.
         type: string
-        enum: [tyre_road, grid_point]
-        default: tyre_road
+        enum: [tyre, tyre_road, grid_point]
+        default: tyre
 
   analysis:
     description: PSDs, RMS values, comfort index and tables (MODEL.md sections 7, 8).
