@@ -84,28 +84,43 @@ def test_job_object(project, monkeypatch):
     assert list(mp.input) == [str(root / "results/fits/footprints/MP.csv")]
     assert mp.params.source == "images"
 
-    sim = h.mock_snakemake("simulate", root_dir=root, tyre="NX", road="G")
-    # one job: every speed and mass of the tyre on the road (simulation.job_size: tyre_road)
+    sim = h.mock_snakemake("simulate", root_dir=root, tyre="NX")
+    # one job: every grid road, speed and mass of the tyre (simulation.job_size: tyre)
     assert [(pt["road"], pt["speed"], pt["mass"]) for pt in sim.params.points] == [
-        ("G", 60.0, 520.0), ("G", 90.0, 520.0)]
+        ("1", 100.0, 520.0), ("G", 60.0, 520.0), ("G", 90.0, 520.0)]
     assert all(pt["series"] == "" for pt in sim.params.points)      # keep_series is off
-    assert sim.params.roads == ["G"] and sim.params.run_flat is False
+    assert sim.params.roads == ["1", "G"] and sim.params.run_flat is False
     assert sim.params.simulation == {k: v for k, v in project.config["simulation"].items()
                                      if k not in ("keep_series", "job_size")}
-    assert list(sim.input.roads) == [str(root / "results/roads/roadG.parquet")]
-    assert dict(sim.output) == {
+    assert list(sim.input.roads) == [str(root / f"results/roads/road{r}.parquet")
+                                     for r in ("1", "G")]
+    # the files of the tyre_road jobs it stands for, road by road
+    assert {k: list(v) for k, v in sim.output.items()} == {
+        kind: [str(root / f"results/reduced/NX_road{r}_{kind}.parquet") for r in ("1", "G")]
+        for kind in ("metrics", "psd", "spectra")} | {
+        "basic_curve": [str(root / f"results/basic_curves/NX_road{r}.parquet") for r in ("1", "G")]}
+    assert sim.params.durability == project.config["analysis"]["durability"]
+
+    with pytest.raises(ValueError, match=r"rule simulate has wildcards \['tyre'\], "
+                                         r"got \['road', 'tyre'\]"):
+        h.mock_snakemake("simulate", root_dir=root, tyre="MP", road="1")
+
+    # one job per tyre and road: the same script and the same files, one road each
+    cfg = project.config
+    cfg["simulation"]["job_size"] = "tyre_road"
+    (root / "tyre_road.yaml").write_text(json.dumps(cfg))
+    tr = h.mock_snakemake("simulate", root_dir=root, configfiles=root / "tyre_road.yaml",
+                          tyre="NX", road="G")
+    assert [(pt["road"], pt["speed"], pt["mass"]) for pt in tr.params.points] == [
+        ("G", 60.0, 520.0), ("G", 90.0, 520.0)]
+    assert tr.params.roads == ["G"]
+    assert dict(tr.output) == {
         "metrics": str(root / "results/reduced/NX_roadG_metrics.parquet"),
         "psd": str(root / "results/reduced/NX_roadG_psd.parquet"),
         "spectra": str(root / "results/reduced/NX_roadG_spectra.parquet"),   # durability
         "basic_curve": str(root / "results/basic_curves/NX_roadG.parquet")}
-    assert sim.params.durability == project.config["analysis"]["durability"]
-
-    with pytest.raises(ValueError, match=r"rule simulate has wildcards \['road', 'tyre'\], "
-                                         r"got \['tyre'\]"):
-        h.mock_snakemake("simulate", root_dir=root, tyre="MP")
 
     # one grid point per job: the same script, the basic curve from its own rule
-    cfg = project.config
     cfg["simulation"]["job_size"] = "grid_point"
     (root / "grid_point.yaml").write_text(json.dumps(cfg))
     pt = h.mock_snakemake("simulate", root_dir=root, configfiles=root / "grid_point.yaml",

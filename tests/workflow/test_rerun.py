@@ -3,9 +3,9 @@
 Each case edits one key of the finished small study and asks Snakemake (dry run) which
 jobs it would run; the job counts per rule must be those the DAG says depend
 on the key, and nothing upstream. The small study: 3 tyres (MP, BT, NX), road 1 at one
-speed and the generated road at two, one mass: 9 runs in 6 simulation jobs (one per tyre
-and road, `simulation.job_size: tyre_road`), each computing its basic curve and reducing
-its runs to metrics and PSDs.
+speed and the generated road at two, one mass: 9 runs in 3 simulation jobs (one per tyre
+over both roads, `simulation.job_size: tyre`), each computing its basic curves and
+reducing its runs to metrics and PSDs.
 """
 
 import copy
@@ -16,7 +16,8 @@ from wf_project import TYRES, Project, assert_ok, set_key
 
 N_TYRES = len(TYRES)
 N_RUNS = 3 * N_TYRES            # (road 1, 100) + (road G, 60) + (road G, 90) per tyre
-N_JOBS = 2 * N_TYRES            # simulation jobs: one per tyre x road
+N_JOBS = N_TYRES                # simulation jobs: one per tyre (job_size: tyre)
+N_TYRE_ROADS = 2 * N_TYRES      # tyre x road: the jobs of job_size tyre_road, basic curves
 ANALYSIS_TAIL = {"analyse_runs": 1, "result_tables": 1, "result_figures": 1, "make_report": 1,
                  # the comparison with the published study reads the metrics (issue 12)
                  "compare_published": 1, "published_diagnostics": 1, "published_verdicts": 1}
@@ -27,9 +28,9 @@ CASES = {
     # integration settings: every simulation job and the analysis, no fit or road
     "simulation.time_step_s": (0.00025, {"simulate": N_JOBS, **ANALYSIS_TAIL}),
     # one tyre's unsprung mass: that tyre's parameter file and what is built from it only
-    # (its two simulation jobs write its basic curves, which the figure draws)
+    # (its simulation job writes its basic curves, which the figure draws)
     "tyres.MP.unsprung_mass_front_kg": (
-        46.0, {"tyre_parameters": 1, "plot_basic_curves": 1, "simulate": 2, "export_tir": 1,
+        46.0, {"tyre_parameters": 1, "plot_basic_curves": 1, "simulate": 1, "export_tir": 1,
                "tir_table": 1, **ANALYSIS_TAIL}),
     # a setting of the in-job reduction: the simulation jobs (they reduce their runs) and
     # the analysis, nothing upstream
@@ -47,9 +48,12 @@ CASES = {
         **ANALYSIS_TAIL}),
     # the grid spread over one job per grid point: those jobs and the basic curves they
     # read, then the analysis (tables identical: tests/workflow/test_cluster.py)
-    "simulation.job_size": ("grid_point", {"basic_curve": N_JOBS, "simulate": N_RUNS,
+    "simulation.job_size": ("grid_point", {"basic_curve": N_TYRE_ROADS, "simulate": N_RUNS,
                                            **ANALYSIS_TAIL}),
 }
+# one job per tyre and road: the same files, written by other jobs (their params differ)
+CASES["simulation.job_size=tyre_road"] = ("tyre_road", {"simulate": N_TYRE_ROADS,
+                                                        **ANALYSIS_TAIL})
 
 
 def planned_jobs(project):
@@ -95,7 +99,7 @@ def _planned_after_edit(project, key, value):
 @pytest.mark.parametrize("key", list(CASES))
 def test_config_edit_reruns_exactly_what_depends_on_it(finished, key):
     value, expected = CASES[key]
-    assert _planned_after_edit(finished, key, value) == expected
+    assert _planned_after_edit(finished, key.split("=")[0], value) == expected
     assert planned_jobs(finished) == {}
 
 

@@ -3,8 +3,8 @@
 #   export RUNFLAT_SLURM_ACCOUNT=my_account RUNFLAT_SLURM_PARTITION=short   # both optional
 #   snakemake --profile workflow/profiles/slurm
 # Tested for real on a one-node SLURM (.ci/slurm-up, tests/workflow/test_slurm.py).
-# One SLURM job per tyre x road by default; add --config 'simulation={job_size: grid_point}'
-# for one job per grid point (docs/topics/job_sizes.md).
+# One SLURM job per tyre by default; add --config 'simulation={job_size: tyre_road}' (per tyre
+# x road) or 'simulation={job_size: grid_point}' (per grid point), docs/topics/job_sizes.md.
 __use_yte__: true
 __definitions__:
   - import os
