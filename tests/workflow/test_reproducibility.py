@@ -118,7 +118,7 @@ def test_checksums_check_lists_a_missing_and_a_new_table(fake):
     assert "results/tables/appendix5_670kg.csv" in run.stdout
 
 
-def test_checksums_of_one_run_pass_on_the_other(reference_run, second_run):
+def test_checksums_of_one_run_pass_on_the_other(reference_run, second_run, tmp_path):
     """What CI does: the sums of one run (as committed), checked after a clean run elsewhere."""
     assert checksums(second_run.path, "update").returncode == 0
     sums = second_run.file("results/checksums.sha256")
@@ -126,11 +126,8 @@ def test_checksums_of_one_run_pass_on_the_other(reference_run, second_run):
     # appendix5, durability, summary, total stiffness, metrics, roads, 2 fit tables, and the
     # comparison with the published study: cells, ratios, summary, verdicts (issue 12)
     assert n == 12
-    target = reference_run.file("results/checksums.sha256")
-    shutil.copy2(sums, target)
-    try:
-        run = checksums(reference_run.path, "check")
-    finally:
-        target.unlink()
+    other = Project.clone(reference_run, tmp_path / "reference")  # shared: never written to
+    shutil.copy2(sums, other.file("results/checksums.sha256"))
+    run = checksums(other.path, "check")
     assert run.returncode == 0, run.stdout + run.stderr
     assert f"all {n} result checksums match" in run.stdout

@@ -157,6 +157,14 @@ class Project:
         self.write_config()
 
     @classmethod
+    def existing(cls, path, config=None):
+        """The project already in ``path`` (written by ``Project(path, config)``)."""
+        p = cls.__new__(cls)
+        p.path = Path(path)
+        p.config = small_config() if config is None else config
+        return p
+
+    @classmethod
     def clone(cls, other, path):
         """A copy of the finished project ``other`` with its results and Snakemake state.
 
