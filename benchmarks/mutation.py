@@ -62,6 +62,7 @@ class Mutant:
 T_ENV = ("tests/test_enveloping.py", "tests/test_identification.py", "tests/test_basic_curve.py")
 T_ID = ("tests/test_identification.py",)
 T_COM = ("tests/test_comfort.py",)
+T_SPC = ("tests/test_spectral.py", "tests/test_comfort.py")
 T_SIM = ("tests/test_simulate.py",)
 T_VEH = ("tests/test_vehicle.py", "tests/test_simulate.py")
 T_STF = ("tests/test_stiffness.py", "tests/test_vehicle.py", "tests/test_comfort.py")
@@ -71,6 +72,7 @@ T_FP = ("tests/test_footprint.py",)
 
 E, I, C, S = ("src/runflat/enveloping.py", "src/runflat/identification.py",
               "src/runflat/comfort.py", "src/runflat/simulate.py")
+SP = "src/runflat/spectral.py"
 
 MUTANTS = [
     # ------------------------------------------------------------ enveloping
@@ -173,12 +175,12 @@ MUTANTS = [
     Mutant("C08", C, "h_high = 1.0 / (1.0 + w1 / (q * p) + (w1 / p) ** 2)",
            "h_high = 1.0 / (1.0 + w1 / p + (w1 / p) ** 2)", T_COM,
            "W_k high-pass: Q = 1 instead of 1/sqrt(2)"),
-    Mutant("C09", C, "lo_edge = np.maximum(f - df / 2.0, f[0])", "lo_edge = f - df / 2.0", T_COM,
+    Mutant("C09", SP, "lo_edge = np.maximum(f - df / 2.0, f[0])", "lo_edge = f - df / 2.0", T_SPC,
            "band integral: the 0 Hz bin counted as a full bin"),
-    Mutant("C10", C, "noverlap=nperseg // 2, detrend", "noverlap=0, detrend", T_COM,
+    Mutant("C10", SP, "step = nperseg - nperseg // 2", "step = nperseg", T_SPC,
            "Welch PSD without the documented 50 % overlap"),
-    Mutant("C11", C, 'return welch(x, fs=sample_rate_Hz, window="hann"',
-           'return welch(x, fs=sample_rate_Hz, window="boxcar"', T_COM,
+    Mutant("C11", SP, "window = 0.5 - 0.5 * np.cos(2.0 * np.pi * np.arange(nperseg) / nperseg)",
+           "window = np.ones(nperseg)", T_SPC,
            "Welch PSD with a boxcar instead of the documented Hann window"),
     Mutant("C12", C, "return float(np.sqrt(np.mean(x * x)))", "return float(np.std(x))", T_COM,
            "RMS about the mean instead of about zero"),
