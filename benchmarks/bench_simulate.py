@@ -15,7 +15,7 @@ speeds of Table 4.1 and both sprung masses, with the ``vehicle`` and
    :func:`~runflat.simulate.to_table` (the float32 table the workflow writes);
 4. the same model with ``scipy.integrate.solve_ivp`` (RK45, rtol 1e-6,
    atol 1e-9) and the plain-numpy right-hand side
-   :func:`runflat.simulate.rhs` over the first ``--ivp-m`` metres of the
+   :func:`runflat.ivp.rhs` over the first ``--ivp-m`` metres of the
    30 km/h run, extrapolated linearly in distance to the full run, and the
    speed-up ratio; plus the RMS difference to the production run on that stretch.
 
@@ -90,7 +90,7 @@ def main():
               lead_in_m=sim["lead_in_m"])
 
     t0 = time.perf_counter()
-    from runflat import simulate
+    from runflat import ivp, simulate
     from runflat.vehicle import HalfCar
     t_import = time.perf_counter() - t0
 
@@ -158,10 +158,10 @@ def main():
     r_rk4 = simulate.integrate(s_ivp)
     t = s_ivp.times_s
     t0 = time.perf_counter()
-    sol = solve_ivp(simulate.rhs, (0.0, t[-1]), s_ivp.y0, method="RK45", rtol=1e-6, atol=1e-9,
+    sol = solve_ivp(ivp.rhs, (0.0, t[-1]), s_ivp.y0, method="RK45", rtol=1e-6, atol=1e-9,
                     dense_output=True, args=(s_ivp,))
     t_ivp = time.perf_counter() - t0
-    ref = simulate.evaluate(t, sol.sol(t), s_ivp)
+    ref = ivp.evaluate(t, sol.sol(t), s_ivp)
     dist_full = s.n_steps * s.time_step_s * s.speed_m_per_s
     dist_ivp = t[-1] * s_ivp.speed_m_per_s
     t_ivp_full = t_ivp * dist_full / dist_ivp

@@ -14,7 +14,7 @@ about). For each, the script
    then restores the file.
 
 A baseline run of every test set on the unmutated copy must pass first.
-Mutants of ``simulate.py`` get their own ``NUMBA_CACHE_DIR`` (the kernel is
+Mutants of ``kernel.py`` and ``simulate.py`` get their own ``NUMBA_CACHE_DIR`` (the kernel is
 recompiled; about 20-40 s each). A mutant known to be *equivalent* (it cannot
 change any result the study uses) carries a note saying why; a surviving
 mutant without one is a gap in the tests. The score is
@@ -71,6 +71,7 @@ T_FP = ("tests/test_footprint.py",)
 
 E, I, C, S = ("src/runflat/enveloping.py", "src/runflat/identification.py",
               "src/runflat/comfort.py", "src/runflat/simulate.py")
+K = "src/runflat/kernel.py"
 
 MUTANTS = [
     # ------------------------------------------------------------ enveloping
@@ -186,29 +187,29 @@ MUTANTS = [
            "warn = m[\"liftoff_fraction_front\"] > liftoff_warning_fraction", T_COM,
            "lift-off warning looks at the front wheel only"),
     # ------------------------------------------------------------ simulate (numba kernel)
-    Mutant("S01", S, "    half = p_ls * a                                   # l_s / 2",
+    Mutant("S01", K, "    half = p_ls * a                                   # l_s / 2",
            "    half = 2.0 * p_ls * a                             # l_s / 2", T_SIM,
            "kernel follower: cams at X +- l_s instead of X +- l_s/2"),
-    Mutant("S02", S, "    w = 0.5 * (bf + br)\n    d = d_s + w - z_a",
+    Mutant("S02", K, "    w = 0.5 * (bf + br)\n    d = d_s + w - z_a",
            "    w = bf\n    d = d_s + w - z_a", T_SIM, "kernel follower: front cam only"),
-    Mutant("S03", S, "    if F < F_cap:\n        a = (qa1 * u + qa2) * u",
+    Mutant("S03", K, "    if F < F_cap:\n        a = (qa1 * u + qa2) * u",
            "    if F < 2.0 * F_cap:\n        a = (qa1 * u + qa2) * u", T_SIM,
            "kernel: contact length not held beyond its maximum"),
-    Mutant("S04", S, "Fs2 = p[_KS2] * (y[3] - y[0] - b * y[1])",
+    Mutant("S04", K, "Fs2 = p[_KS2] * (y[3] - y[0] - b * y[1])",
            "Fs2 = p[_KS2] * (y[3] - y[0] + b * y[1])", T_SIM,
            "rear suspension deflection: pitch sign flipped in the spring term"),
-    Mutant("S05", S, "dy[row, 5] = (-a * Fs1 + b * Fs2) / p[_IY]",
+    Mutant("S05", K, "dy[row, 5] = (-a * Fs1 + b * Fs2) / p[_IY]",
            "dy[row, 5] = (a * Fs1 + b * Fs2) / p[_IY]", T_SIM, "pitch moment of the front spring"),
-    Mutant("S06", S, "F2, w2, d2 = _tyre(X1 - p[_L],", "F2, w2, d2 = _tyre(X1 + p[_L],", T_SIM,
+    Mutant("S06", K, "F2, w2, d2 = _tyre(X1 - p[_L],", "F2, w2, d2 = _tyre(X1 + p[_L],", T_SIM,
            "rear wheel ahead of the front one"),
-    Mutant("S07", S, "wgt = np.array([1.0, 2.0, 2.0, 1.0]) / 6.0",
+    Mutant("S07", K, "wgt = np.array([1.0, 2.0, 2.0, 1.0]) / 6.0",
            "wgt = np.array([2.0, 1.0, 1.0, 2.0]) / 6.0", T_SIM,
            "RK4 stage weights wrong (a lower-order method)"),
-    Mutant("S08", S, "g = aux[q] + 0.5 * (F0[q] - F0_prev[q])", "g = aux[q]", T_SIM,
+    Mutant("S08", K, "g = aux[q] + 0.5 * (F0[q] - F0_prev[q])", "g = aux[q]", T_SIM,
            "follower loop: no linear predictor of the starting guess",
            equivalent="only the starting guess of a Newton iteration that is then solved to "
                       "1e-6 N changes; results move by less than the solver tolerance"),
-    Mutant("S09", S, "_TOL_N = 1e-6   # residual", "_TOL_N = 1.0   # residual", T_SIM,
+    Mutant("S09", K, "_TOL_N = 1e-6   # residual", "_TOL_N = 1.0   # residual", T_SIM,
            "follower loop solved to 1 N instead of 1e-6 N"),
     Mutant("S10", S, "F_cap = (qa2 / (2.0 * -qa1)) ** 2 if qa1 < 0.0 else math.inf\n    from",
            "F_cap = (qa2 / (-qa1)) ** 2 if qa1 < 0.0 else math.inf\n    from", T_SIM,
@@ -348,7 +349,7 @@ def run(mutants, log=print, tests_rev=None):
             if original.count(m.old) != 1:
                 raise SystemExit(f"{m.id}: the text to mutate occurs {original.count(m.old)} "
                                  f"times in {m.path} (must be once)")
-            cache = Path(tmp) / f"numba-{m.id}" if m.path.endswith("simulate.py") else None
+            cache = Path(tmp) / f"numba-{m.id}" if m.path.endswith(("simulate.py", "kernel.py")) else None
             try:
                 target.write_text(original.replace(m.old, m.new))
                 rc, dt, msg = _pytest(work, m.tests, numba_cache=cache)

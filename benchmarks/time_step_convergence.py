@@ -101,11 +101,11 @@ def main(argv=None):
     a = ap.parse_args(argv)
     cfg = yaml.safe_load((ROOT / "config.yaml").read_text())
     if a.tol is not None:
-        from runflat import simulate
+        from runflat import kernel
 
-        simulate._TOL_N = a.tol  # read by the kernel at compile time: recompiles
-        simulate._tyre.recompile()
-        simulate._integrate.recompile()
+        kernel._TOL_N = a.tol  # read by the kernel at compile time: recompiles
+        kernel._tyre.recompile()
+        kernel._integrate.recompile()
     runs = {}
     for dt in a.steps:
         t0 = time.perf_counter()

@@ -15,14 +15,14 @@ log = setup(snakemake)
 import sys  # noqa: E402
 import time  # noqa: E402
 
-sys.modules.setdefault("scipy.linalg.cython_blas", None)  # as in simulate.py
+sys.modules.setdefault("scipy.linalg.cython_blas", None)  # as in scripts/simulate.py
 
 import numba  # noqa: E402
 
-from runflat import io, simulate  # noqa: E402
+from runflat import io, kernel  # noqa: E402
 
 t0 = time.perf_counter()
-hits, misses = simulate.compile_kernel()
+hits, misses = kernel.compile_kernel()
 took = time.perf_counter() - t0
 how = "loaded from the cache" if hits and not misses else "compiled and cached"
 log.info("kernel %s in %.1f s (numba %s, source sha256 %s)", how, took, numba.__version__,

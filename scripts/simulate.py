@@ -25,8 +25,13 @@ from _helpers import read_columns, setup, write_columns  # noqa: E402
 
 log = setup(snakemake)
 
+import sys  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
+
+# The kernel needs no BLAS, but numba imports scipy's (scipy.linalg, 0.3 s of every job's
+# start-up) unless told it is absent; nothing else this job runs imports scipy.
+sys.modules.setdefault("scipy.linalg.cython_blas", None)
 
 import numpy as np  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402

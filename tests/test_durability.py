@@ -207,7 +207,7 @@ def test_suspension_forces_equal_spring_plus_damper_of_the_states():
     unsprung inertia (m_a z_a'' = -F_s + dF_t)."""
     from test_simulate import make_car, make_tyre
 
-    from runflat import simulate
+    from runflat import ivp, simulate
 
     tyre = make_tyre("BT")
     car = make_car(tyre, mass=670.0)
@@ -219,7 +219,7 @@ def test_suspension_forces_equal_spring_plus_damper_of_the_states():
     n = 40
     Y = np.vstack([rng.normal(0, 0.01, (4, n)), rng.normal(0, 0.2, (4, n))])
     t = np.linspace(0.0, 0.3, n)
-    out = simulate.evaluate(t, Y, s)
+    out = ivp.evaluate(t, Y, s)
     f1, f2 = du.suspension_forces(out["acc_cog"], out["acc_front_axle"], out["acc_rear_axle"],
                                   670.0, **VEHICLE)
     a, b = 1.0, 1.6

@@ -20,7 +20,7 @@ from conftest import (
     UNLOADED_RADIUS,
 )
 
-from runflat import contact, enveloping, simulate, vehicle
+from runflat import contact, enveloping, ivp, kernel, simulate, vehicle
 from runflat.io import read_road
 from runflat.tyre import Tyre
 from runflat.vehicle import HalfCar
@@ -110,7 +110,7 @@ def test_start_is_force_free_on_an_uneven_road(road):
 
 @pytest.mark.parametrize("code", TYRES)
 def test_kernel_follower_pass_is_the_model_at_a_trial_load(road, code):
-    """The integrator's own follower pass (simulate._follow, called with the parameter
+    """The integrator's own follower pass (kernel._follow, called with the parameter
     vector prepare() hands the kernel): at a trial load F = u^2 it gives the two-point
     follower w at l_s = 2 p_ls a(F), the deflection d = d_s + w - z_a and the quadratic
     force -- all from the library's numpy functions -- over loads up to twice the maximum
@@ -123,8 +123,8 @@ def test_kernel_follower_pass_is_the_model_at_a_trial_load(road, code):
     x, B = shipped_basic(road, tyre, 8.0)
     s = simulate.prepare(car, tyre, x, B, 50.0, lead_in_m=0.0, record_length_m=5.0, **SIM)
     p = s.params
-    k1, k2, p_ls, qa1, qa2, F_cap = (p[simulate._K1], p[simulate._K2], p[simulate._PLS],
-                                     p[simulate._QA1], p[simulate._QA2], p[simulate._FCAP])
+    k1, k2, p_ls, qa1, qa2, F_cap = (p[kernel._K1], p[kernel._K2], p[kernel._PLS],
+                                     p[kernel._QA1], p[kernel._QA2], p[kernel._FCAP])
     assert F_cap == pytest.approx((qa2 / (2 * -qa1)) ** 2, rel=1e-15)
     d_s = s.static_deflections_m[0]
     grid = (s.basic_m, float(s.x_grid_m[0]), 1.0 / s.dx_m)
@@ -134,7 +134,7 @@ def test_kernel_follower_pass_is_the_model_at_a_trial_load(road, code):
         X = rng.uniform(20.0, 380.0)
         z_a = d_s + np.interp(X, x, B) - rng.uniform(-0.003, 0.03)
         u = np.sqrt(F)
-        G, dG, w, d = simulate._follow(u, X, z_a, d_s, k1, k2, p_ls, qa1, qa2, F_cap, *grid)
+        G, dG, w, d = kernel._follow(u, X, z_a, d_s, k1, k2, p_ls, qa1, qa2, F_cap, *grid)
         l_s = 2 * tyre.p_ls * contact.half_length(F, tyre.qa1_m_per_N, tyre.qa2_m_per_sqrtN)
         w_lib, _ = enveloping.two_point_follower(np.array([X]), x, B, l_s)
         assert w == pytest.approx(w_lib[0], abs=1e-13)
@@ -186,14 +186,14 @@ def test_follower_loop_solution_is_self_consistent_and_matches_brent(road):
         d0 = rng.uniform(-0.004, 0.03)        # deflection under the wheel's lowest point
         z_a = d_s + np.interp(X, x, B) - d0
         guess = rng.uniform(0.0, 8000.0) if d0 > 0 else 0.0
-        F, w, d = simulate.tyre_force(s, X, z_a, 0, F_guess=guess)
+        F, w, d = kernel.tyre_force(s, X, z_a, 0, F_guess=guess)
         # the library's own functions reproduce the force from the spacing at that force
         l_s = 2 * tyre.p_ls * contact.half_length(F, tyre.qa1_m_per_N, tyre.qa2_m_per_sqrtN)
         w_lib, _ = enveloping.two_point_follower(np.array([X]), x, B, l_s)
         G = float(stiffness.force(d_s + w_lib[0] - z_a, tyre.k1_N_per_m, tyre.k2_N_per_m2))
         assert abs(G - F) < 1e-5 and abs(w - w_lib[0]) < 1e-10
         # Brent's method on the scalar reference finds the same root
-        F_ref, _, _ = simulate._tyre_numpy(s, X, z_a, 0)
+        F_ref, _, _ = ivp._tyre_numpy(s, X, z_a, 0)
         assert F == pytest.approx(F_ref, abs=1e-4)
         n_contact += F > 0
     assert 300 < n_contact < 400  # both contact and lift-off states were tried
@@ -364,10 +364,10 @@ def test_agrees_with_solve_ivp_reference(road):
     s = simulate.prepare(car, tyre, x, B, 50.0, lead_in_m=0.0, record_length_m=4.0, **SIM)
     r = simulate.integrate(s)
     t = s.times_s
-    sol = solve_ivp(simulate.rhs, (0.0, t[-1]), s.y0, method="RK45", rtol=1e-8, atol=1e-10,
+    sol = solve_ivp(ivp.rhs, (0.0, t[-1]), s.y0, method="RK45", rtol=1e-8, atol=1e-10,
                     dense_output=True, args=(s,))
     assert sol.success
-    ref = simulate.evaluate(t, sol.sol(t), s)
+    ref = ivp.evaluate(t, sol.sol(t), s)
     assert ref["liftoff_rear"].any()  # the stretch includes lift-off
     for k in METRICS + ["w_front_m", "w_rear_m"]:
         scale = np.sqrt(np.mean(ref[k] ** 2)) if k in METRICS else np.ptp(ref[k])

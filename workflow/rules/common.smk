@@ -101,12 +101,12 @@ def series_outputs(grid):
 
 
 def _kernel_source_hash():
-    """SHA-256 of the numba kernel's module (runflat/simulate.py), without importing numba."""
+    """SHA-256 of the numba kernel's module (runflat/kernel.py), without importing numba."""
     import hashlib
     from importlib.util import find_spec
     from pathlib import Path
 
-    return hashlib.sha256(Path(find_spec("runflat.simulate").origin).read_bytes()).hexdigest()
+    return hashlib.sha256(Path(find_spec("runflat.kernel").origin).read_bytes()).hexdigest()
 
 
 def tyre_cfg(wildcards):
