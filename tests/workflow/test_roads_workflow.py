@@ -23,8 +23,9 @@ POTHOLE = {"pothole": {"depth_m": 0.05, "length_m": 0.6, "edge": "round", "edge_
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    p = Project(tmp_path_factory.mktemp("roads") / "proj")
+def run(reference_run, tmp_path_factory):
+    """A clone of the finished small study (its fits reused) with the two roads added."""
+    p = Project.clone(reference_run, tmp_path_factory.mktemp("roads") / "proj")
     (p.file("data/road/crg")).mkdir(parents=True)
     shutil.copy2(CRG_FILE, p.file("data/road/crg/handmade_circle.crg"))
     cfg = p.config
@@ -40,6 +41,7 @@ def run(tmp_path_factory):
     p.write_config()
     result = p.run()
     assert_ok(result)
+    assert "rule fit_tandem:" not in result.stdout + result.stderr   # identification reused
     return p
 
 

@@ -1,12 +1,13 @@
 """The optional studies (issue 8) run end to end through the ordinary rules, on a tiny study.
 
-Two tyres (MP conventional, BT run-flat, both with footprint tables), the first 700 m
-of the measured road at 100 km/h, one sprung mass; the uncertainty study on N = 3
-realisations and the attribution study on, in a copy of the project. Checks the study
+Two tyres (MP conventional, BT run-flat), the first 700 m of the measured road at 100 km/h,
+one sprung mass; the uncertainty study on N = 3 realisations and the attribution study on,
+in a clone of the finished small study (its identification is reused, not redone). Checks the study
 tables against the numbers they are made of (the per-realisation differences, the main
 study's summary, the hybrid tyre files) and the REPORT.md sections.
 """
 
+import copy
 import json
 import math
 import re
@@ -14,7 +15,7 @@ import re
 import numpy as np
 import pandas as pd
 import pytest
-from wf_project import Project, assert_ok, small_config
+from wf_project import Project, assert_ok
 
 from runflat import studies as st
 
@@ -23,12 +24,10 @@ QUANTITIES = ["rms_acc_cog", "comfort_index", "rms_dyn_load_front_N", "rms_dyn_l
               "rms_acc_unsprung_front", "rms_acc_unsprung_rear"]
 
 
-def studies_config():
-    cfg = small_config()
-    mp, bt = cfg["tyres"]["MP"], cfg["tyres"]["BT"]
-    mp.pop("footprint_images", None)
-    mp["footprint"] = "data/footprint/MP.csv"
-    cfg["tyres"] = {"MP": mp, "BT": bt}
+def studies_config(cfg):
+    """The config of the finished small study ``cfg`` cut to MP and BT on road 1, studies on."""
+    cfg = copy.deepcopy(cfg)
+    cfg["tyres"] = {t: cfg["tyres"][t] for t in ("MP", "BT")}
     cfg["roads"] = {"1": cfg["roads"]["1"]}          # the 700 m cut, 100 km/h
     cfg["grid"] = {"tyres": ["MP", "BT"], "roads": ["1"], "sprung_masses_kg": [520]}
     cfg["studies"] = {"uncertainty": {"enabled": True, "realisations": N, "seed": 2006},
@@ -37,10 +36,14 @@ def studies_config():
 
 
 @pytest.fixture(scope="module")
-def run(tmp_path_factory):
-    p = Project(tmp_path_factory.mktemp("studies") / "proj", config=studies_config())
+def run(reference_run, tmp_path_factory):
+    """A clone of the finished small study (its fits and roads reused), the studies added."""
+    p = Project.clone(reference_run, tmp_path_factory.mktemp("studies") / "proj")
+    p.config = studies_config(p.config)
+    p.write_config()
     result = p.run()
     assert_ok(result)
+    assert "rule fit_tandem:" not in result.stdout + result.stderr   # identification reused
     return p
 
 
@@ -163,11 +166,14 @@ def test_html_report_holds_every_figure_and_table_with_a_caption(run):
     result = run.run("--report", "report.html")
     assert_ok(result)
     entries = dict(_REPORT_ENTRY.findall(run.file("report.html").read_text()))
+    # the clone still holds the figures of the small study's tyre NX, which this study dropped
+    dropped = [t for t in ("NX",) if t not in run.config["tyres"]]
     expected = sorted(str(p.relative_to(run.path)) for p in run.file("results").rglob("*")
-                      if p.suffix == ".png"
-                      or (p.suffix == ".csv" and p.parent.name in ("tables", "uncertainty",
-                                                                   "attribution")
-                          and p.name not in ("per_realisation.csv", "metrics.csv")))
+                      if (p.suffix == ".png"
+                          or (p.suffix == ".csv" and p.parent.name in ("tables", "uncertainty",
+                                                                       "attribution")
+                              and p.name not in ("per_realisation.csv", "metrics.csv")))
+                      and not any(f"{t}_" in p.name or f"_{t}." in p.name for t in dropped))
     assert "results/studies/uncertainty/intervals.png" in expected
     assert "results/studies/attribution/attribution.csv" in expected
     missing = [f for f in expected if f not in entries]
