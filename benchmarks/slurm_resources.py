@@ -5,7 +5,7 @@ Reads the benchmark files of a finished run, ``results/benchmarks/<rule>/*.tsv``
 [MB] of each job's script), and prints the profile's ``set-resources`` block:
 
 - ``mem_mb`` = 1.5 x (largest peak RSS of the rule + the job's own Snakemake processes,
-  ``JOB_OVERHEAD_MB``), rounded up to 100 MB;
+  ``JOB_OVERHEAD_MB``), rounded up to 100 MB, at least ``MIN_MEM_MB``;
 - ``runtime`` = 10 x the longest wall time, at least ``MIN_RUNTIME_MIN``, whole minutes;
 
 both times ``attempt``, so the profile's one retry gets twice the limits.
@@ -25,6 +25,9 @@ from pathlib import Path
 #: counts them all.
 JOB_OVERHEAD_MB = 370
 MEM_MARGIN = 1.5
+#: the least memory a job is given [MB]: Snakemake samples a job's memory about once a
+#: second, so a job of well under a second reports only its first sample (3-6 MB)
+MIN_MEM_MB = 800
 TIME_MARGIN = 10
 MIN_RUNTIME_MIN = 5
 
@@ -46,7 +49,7 @@ def measured(bench_dir):
 
 def limits(wall_s, rss_mb):
     """(mem_mb, runtime [min]) for a rule whose jobs took ``wall_s`` and ``rss_mb`` at most."""
-    mem = math.ceil(MEM_MARGIN * (rss_mb + JOB_OVERHEAD_MB) / 100) * 100
+    mem = max(MIN_MEM_MB, math.ceil(MEM_MARGIN * (rss_mb + JOB_OVERHEAD_MB) / 100) * 100)
     runtime = max(MIN_RUNTIME_MIN, math.ceil(TIME_MARGIN * wall_s / 60))
     return mem, runtime
 

@@ -243,6 +243,8 @@ def test_profile_limits_follow_from_the_measurements_it_quotes():
     assert len(lines) == len(profile()["set-resources"]) >= 10
     for rule, mem, runtime, wall_s, rss_mb in lines:
         assert sz.limits(float(wall_s), float(rss_mb)) == (int(mem), int(runtime)), rule
-    # the rule: 1.5 x (script + two Snakemake processes and srun), 10 x the time, >= 5 min
-    assert sz.limits(0.0, 0.0) == (600, 5)           # 1.5 x 370 = 555 -> 600
+    # the rule: 1.5 x (script + two Snakemake processes and srun) >= 800 MB, 10 x the time,
+    # >= 5 min
+    assert sz.limits(0.0, 0.0) == (800, 5)           # 1.5 x 370 = 555 -> 600, the 800 MB floor
     assert sz.limits(60.0, 130.0) == (800, 10)       # 1.5 x 500 = 750 -> 800; 600 s
+    assert sz.limits(3.5, 310.0) == (1100, 5)        # 1.5 x 680 = 1020 -> 1100
