@@ -5,7 +5,7 @@ cluster-generic executor submits every job through ``submit.sh`` (detached job
 scripts, a printed job id, as sbatch would). The small study run through it,
 spread over one simulation job per grid point (``simulation.job_size:
 grid_point``), must give the same tables as the local run with the default
-one job per tyre and road. ``workflow/profiles/slurm`` runs on a real one-node
+one job per tyre. ``workflow/profiles/slurm`` runs on a real one-node
 SLURM in ``test_slurm.py``.
 """
 
@@ -31,7 +31,7 @@ def cluster_run(tmp_path_factory):
 
 def test_cluster_run_gives_the_tables_of_the_local_run(reference_run, cluster_run):
     assert differing(reference_run, cluster_run, TABLES) == []
-    # the same outputs but the simulation jobs' own files (per job: per tyre x road or per
+    # the same outputs but the simulation jobs' own files (per tyre x road or per
     # grid point); the joined metrics and PSDs are equal
     def joined(p):
         return [f for f in p.outputs() if not f.startswith("results/reduced/")]

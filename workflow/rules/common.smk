@@ -83,6 +83,18 @@ def reduced_files(grid, kind):
     return files
 
 
+def reduced_by_road(kind, roads):
+    """Outputs of kind `kind` of one tyre's job over `roads` (the tyre_road file names)."""
+    return [f"results/reduced/{{tyre}}_road{r}_{kind}.parquet" for r in roads]
+
+
+def not_one_of(names):
+    """Wildcard regex of a road name (letters and digits, the schema's) that is none of `names`."""
+    import re
+
+    return "(?!(?:" + "|".join(map(re.escape, names)) + ")(?![A-Za-z0-9]))[A-Za-z0-9]+"
+
+
 def series_outputs(grid):
     """The kept series of the simulation jobs covering `grid` (records as reduced_files).
 

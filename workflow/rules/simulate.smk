@@ -14,8 +14,6 @@
 # `simulation.keep_series: true` (results/runs/).
 #   compile_kernel  compiles the numba kernel into its cache once, before any simulation job,
 #                   so no two jobs pay the compilation at the same time
-import re
-
 # what the integration depends on (keep_series and job_size decide only which files are written)
 SIMULATION = {k: v for k, v in config["simulation"].items() if k not in ("keep_series", "job_size")}
 # what the in-job reduction depends on (analysis settings not listed here rerun the analysis only)
@@ -50,11 +48,6 @@ rule compile_kernel:
         "../../scripts/compile_kernel.py"
 
 
-def _reduced_by_road(kind, roads):
-    """Outputs of kind `kind` of one tyre's job over `roads` (the tyre_road file names)."""
-    return [f"results/reduced/{{tyre}}_road{r}_{kind}.parquet" for r in roads]
-
-
 if JOB_SIZE == "tyre":
 
     rule simulate:
@@ -64,9 +57,9 @@ if JOB_SIZE == "tyre":
             tyre="results/tyres/{tyre}.json",
             roads=[f"results/roads/road{r}.parquet" for r in ROADS],
         output:
-            metrics=_reduced_by_road("metrics", ROADS),
-            psd=_reduced_by_road("psd", ROADS),
-            spectra=_reduced_by_road("spectra", ROADS),
+            metrics=reduced_by_road("metrics", ROADS),
+            psd=reduced_by_road("psd", ROADS),
+            spectra=reduced_by_road("spectra", ROADS),
             basic_curve=[f"results/basic_curves/{{tyre}}_road{r}.parquet" for r in ROADS],
             **({"series": [directory(f"results/runs/{{tyre}}_road{r}") for r in ROADS]}
                if KEEP_SERIES else {}),
@@ -110,8 +103,7 @@ if JOB_SIZE in ("tyre", "tyre_road"):
             **({"series": directory("results/runs/{tyre}_road{road}")} if KEEP_SERIES else {}),
         wildcard_constraints:
             # job_size tyre: any road name (schema: letters and digits) but a grid road's
-            **({"road": "(?!(?:" + "|".join(map(re.escape, ROADS)) + ")(?![A-Za-z0-9]))[A-Za-z0-9]+"}
-               if JOB_SIZE == "tyre" else {}),
+            **({"road": not_one_of(ROADS)} if JOB_SIZE == "tyre" else {}),
         params:
             vehicle=config["vehicle"],
             simulation=SIMULATION,
