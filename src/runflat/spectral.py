@@ -17,10 +17,8 @@ frequency bin the power ``S_k df`` spread evenly over the bin
 counts the part of it inside the band; over the whole axis it is exactly the
 Parseval sum.
 
-References
-----------
-.. [1] P. D. Welch, "The use of fast Fourier transform for the estimation of
-   power spectra", IEEE Trans. Audio Electroacoust. 15(2), 70--73, 1967.
+Reference: P. D. Welch, "The use of fast Fourier transform for the estimation of
+power spectra", IEEE Trans. Audio Electroacoust. 15(2), 70--73, 1967.
 """
 
 from __future__ import annotations
@@ -49,7 +47,7 @@ def _one_sided(segments, window, fs):
 
 
 def welch(x, fs, nperseg):
-    """Welch PSD: Hann (periodic) window, 50 % overlap, segment mean removed [1]_.
+    """Welch PSD: Hann (periodic) window, 50 % overlap, segment mean removed (Welch 1967).
 
     Equal to ``scipy.signal.welch(x, fs, window="hann", nperseg=nperseg,
     noverlap=nperseg // 2, detrend="constant", scaling="density")`` to
