@@ -114,6 +114,33 @@ def test_without_series_a_figure_edit_reruns_no_simulation(reference_run, tmp_pa
         "simulate": N_JOBS, **ANALYSIS_TAIL}
 
 
+def test_a_kernel_to_compile_reruns_the_simulations_in_the_same_run(reference_run, tmp_path):
+    """compile_kernel due because the kernel's source changed since the study ran.
+
+    Emulated by recording another source hash (compile_kernel's only param) in Snakemake's
+    metadata of the stamp, as an older runflat/kernel.py would have left it. Every
+    simulation and what depends on them rerun in that run, a config edit made meanwhile is
+    not lost, and one run leaves the study up to date.
+    """
+    import base64
+    import json
+
+    p = Project.clone(reference_run, tmp_path / "proj")
+    stamp = "results/kernel/compiled.txt"
+    meta = p.file(".snakemake/metadata") / base64.urlsafe_b64encode(stamp.encode()).decode()
+    record = json.loads(meta.read_text())
+    assert record["rule"] == "compile_kernel" and len(record["params"]) == 1
+    record["params"] = [repr("0" * 64)]                       # the sha256 of another kernel
+    meta.write_text(json.dumps(record))
+    expected = {"compile_kernel": 1, "simulate": N_JOBS, **ANALYSIS_TAIL}
+    assert planned_jobs(p) == expected
+    p.config["analysis"]["psd_plot_band_Hz"] = [2.0, 100.0]    # reruns result_figures too
+    p.write_config()
+    assert planned_jobs(p) == expected
+    assert_ok(p.run())
+    assert planned_jobs(p) == {}
+
+
 def test_kept_series_give_the_metrics_of_the_in_job_reduction(finished):
     """The run files of `keep_series`, analysed after the fact, give the metrics bit for bit."""
     import pandas as pd
