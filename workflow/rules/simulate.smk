@@ -28,8 +28,8 @@ RUN_ANALYSIS = dict(
 DURABILITY = config["analysis"]["durability"]
 # the kernel's source: a changed kernel is recompiled (its cache is keyed on the source)
 KERNEL_SOURCE = _kernel_source_hash()
-# an ordinary input, not ancient(): compile_kernel reruns only when the kernel's source changed
-# (or its stamp is gone), and then every simulation must rerun too. (With ancient(), Snakemake
+# an ordinary input, not ancient(): compile_kernel reruns only when the kernel's source changed,
+# and then every simulation must rerun too. (With ancient(), Snakemake
 # would also skip the simulations' own rerun checks, e.g. an edited param, while
 # compile_kernel is due: it masks the jobs downstream of a job that will run.)
 KERNEL = "results/kernel/compiled.txt"

@@ -442,8 +442,8 @@ properties:
         $ref: "#/definitions/positive"
       keep_series:
         description: >-
-          Keep the per-run time series after the analysis (1-6 MB per run); by default
-          they are temporary and deleted once analysed.
+          Write every run's time series to results/runs/ (1-6 MB per run). By default
+          they are not written: each simulation job reduces its runs itself.
         type: boolean
       job_size:
         description: >-
