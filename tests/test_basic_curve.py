@@ -8,7 +8,7 @@ Table 3.4 parameters (tyres built directly, not from the workflow's json).
 
 import numpy as np
 import pytest
-from conftest import (DATA, PUBLISHED_CAMS, PUBLISHED_CONTACT, PUBLISHED_STIFFNESS, TYRES,
+from refdata import (DATA, PUBLISHED_CAMS, PUBLISHED_CONTACT, PUBLISHED_STIFFNESS, TYRES,
                       UNLOADED_RADIUS)
 
 from runflat import io, road

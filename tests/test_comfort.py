@@ -7,7 +7,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 import pytest
 
-from conftest import ROOT
+from refdata import ROOT
 
 from runflat import comfort, spectral
 from runflat.io import InputError

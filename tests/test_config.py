@@ -2,7 +2,7 @@
 import copy
 
 import pytest
-from conftest import ROOT
+from refdata import ROOT
 
 from runflat import config as cfgmod
 

@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from conftest import DATA, PUBLISHED_CONTACT, TYRES
+from refdata import DATA, PUBLISHED_CONTACT, TYRES
 
 from runflat import contact, io
 

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import DATA
+from refdata import DATA
 
 from runflat import crg, road
 from runflat.io import InputError

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import DATA, PUBLISHED_CONTACT, ROOT, TYRES
+from refdata import DATA, PUBLISHED_CONTACT, ROOT, TYRES
 
 from runflat import contact, io
 from runflat import footprint as fp

@@ -2,7 +2,7 @@
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import DATA
+from refdata import DATA
 
 from runflat import io
 

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import DATA
+from refdata import DATA
 from test_simulate import SIM, make_car, make_tyre
 
 from runflat import enveloping, obstacles, road, simulate

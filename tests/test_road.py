@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import DATA
+from refdata import DATA
 
 from runflat import road
 from runflat.io import InputError

@@ -11,7 +11,7 @@ import json
 
 import numpy as np
 import pytest
-from conftest import (
+from refdata import (
     DATA,
     PUBLISHED_CAMS,
     PUBLISHED_CONTACT,

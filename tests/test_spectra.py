@@ -5,7 +5,7 @@ import copy
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import ROOT
+from refdata import ROOT
 from scipy.integrate import quad
 
 from runflat import config as cfgmod

@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from conftest import DATA, PUBLISHED_STIFFNESS, TYRES
+from refdata import DATA, PUBLISHED_STIFFNESS, TYRES
 
 from runflat import io, stiffness
 

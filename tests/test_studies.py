@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pandas as pd
 import pytest
-from conftest import ROOT
+from refdata import ROOT
 
 from runflat import config as cfgmod
 from runflat import road

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import (
+from refdata import (
     DATA,
     PUBLISHED_CAMS,
     PUBLISHED_CONTACT,

@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import PUBLISHED_STIFFNESS
+from refdata import PUBLISHED_STIFFNESS
 
 from runflat import stiffness, vehicle
 from runflat.vehicle import HalfCar

@@ -44,7 +44,11 @@ def load_yaml(path):
     """
     import yaml
 
-    class Loader(yaml.SafeLoader):
+    # libyaml's parser where PyYAML has it: the pure-Python one takes 0.2 s of every
+    # Snakemake start for config.yaml and the schema; both build the same objects
+    base = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+    class Loader(base):
         pass
 
     def construct_mapping(loader, node, deep=False):
@@ -56,7 +60,7 @@ def load_yaml(path):
                     f"{path}: duplicate key '{key}' (line {key_node.start_mark.line + 1}, "
                     f"first at line {seen[key] + 1})")
             seen[key] = key_node.start_mark.line
-        return yaml.SafeLoader.construct_mapping(loader, node, deep=deep)
+        return base.construct_mapping(loader, node, deep=deep)
 
     Loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, construct_mapping)
     try:
