@@ -33,7 +33,6 @@ from pathlib import Path  # noqa: E402
 # start-up) unless told it is absent; nothing else this job runs imports scipy.
 sys.modules.setdefault("scipy.linalg.cython_blas", None)
 
-import numpy as np  # noqa: E402
 import pyarrow.parquet as pq  # noqa: E402
 
 from runflat import io, simulate  # noqa: E402

@@ -26,7 +26,8 @@ from typing import Callable
 
 import pandas as pd
 import pytest
-from wf_project import NEW_TYRE, Project, assert_ok, output_text, partial_outputs, set_key
+from wf_project import (NEW_TYRE, Project, assert_ok, config_edit, output_text, partial_outputs,
+                        set_key)
 
 NX = NEW_TYRE
 STIFF = f"data/stiffness/{NX}.csv"
@@ -92,13 +93,6 @@ class Case:
 # --------------------------------------------------------------------------- #
 # edits
 # --------------------------------------------------------------------------- #
-def cfg(key, value):
-    def edit(p):
-        set_key(p.config, key, value)
-        p.write_config()
-    return edit
-
-
 def yaml_text(fn):
     def edit(p):
         p.write_config(text=fn((p.path / "config.yaml").read_text()))
@@ -188,43 +182,43 @@ def where(path, field=None):
 
 
 CONFIG_CASES = [
-    Case("unknown-key", cfg("tyres.MP.colour", "blue"),
+    Case("unknown-key", config_edit("tyres.MP.colour", "blue"),
          ["config key 'tyres.MP.colour'", "unknown key"]),
-    Case("unknown-section", cfg("simulaton", {"time_step_s": 0.001}),
+    Case("unknown-section", config_edit("simulaton", {"time_step_s": 0.001}),
          ["config key 'simulaton'", "unknown key"]),
-    Case("missing-required-key", cfg("vehicle.pitch_inertia_kgm2", KeyError),
+    Case("missing-required-key", config_edit("vehicle.pitch_inertia_kgm2", KeyError),
          ["config key 'vehicle.pitch_inertia_kgm2'", "required key missing"]),
-    Case("missing-tyre-data-key", cfg(f"tyres.{NX}.cleat", KeyError),
+    Case("missing-tyre-data-key", config_edit(f"tyres.{NX}.cleat", KeyError),
          [f"config key 'tyres.{NX}.cleat'", "required key missing"]),
-    Case("wrong-type-bool", cfg("tyres.BT.run_flat", "yes"),
+    Case("wrong-type-bool", config_edit("tyres.BT.run_flat", "yes"),
          ["config key 'tyres.BT.run_flat'", "wrong type (expected boolean)"]),
-    Case("wrong-type-number", cfg("vehicle.suspension_stiffness_front_N_per_m", "24 kN/m"),
+    Case("wrong-type-number", config_edit("vehicle.suspension_stiffness_front_N_per_m", "24 kN/m"),
          ["config key 'vehicle.suspension_stiffness_front_N_per_m'", "wrong type"]),
-    Case("zero-mass", cfg(f"tyres.{NX}.unsprung_mass_front_kg", 0),
+    Case("zero-mass", config_edit(f"tyres.{NX}.unsprung_mass_front_kg", 0),
          [f"config key 'tyres.{NX}.unsprung_mass_front_kg'", "must be greater than 0"]),
-    Case("negative-stiffness", cfg("vehicle.suspension_stiffness_rear_N_per_m", -21500.0),
+    Case("negative-stiffness", config_edit("vehicle.suspension_stiffness_rear_N_per_m", -21500.0),
          ["config key 'vehicle.suspension_stiffness_rear_N_per_m'", "must be greater than 0"]),
-    Case("negative-sprung-mass", cfg("grid.sprung_masses_kg", [-520]),
+    Case("negative-sprung-mass", config_edit("grid.sprung_masses_kg", [-520]),
          ["config key 'grid.sprung_masses_kg.0'", "must be greater than 0"]),
-    Case("zero-time-step", cfg("simulation.time_step_s", 0.0),
+    Case("zero-time-step", config_edit("simulation.time_step_s", 0.0),
          ["config key 'simulation.time_step_s'", "must be greater than 0"]),
-    Case("durability-zero-slope", cfg("analysis.durability.wohler_slopes", [3, 0]),
+    Case("durability-zero-slope", config_edit("analysis.durability.wohler_slopes", [3, 0]),
          ["config key 'analysis.durability.wohler_slopes.1'", "must be greater than 0"]),
-    Case("durability-negative-nref", cfg("analysis.durability.n_ref_cycles_per_km", -1000),
+    Case("durability-negative-nref", config_edit("analysis.durability.n_ref_cycles_per_km", -1000),
          ["config key 'analysis.durability.n_ref_cycles_per_km'", "must be greater than 0"]),
-    Case("grid-tyre-undefined", cfg("grid.tyres", ["MP", "BT", NX, "ZZ"]),
+    Case("grid-tyre-undefined", config_edit("grid.tyres", ["MP", "BT", NX, "ZZ"]),
          ["config key 'grid.tyres'", "tyre 'ZZ' is not defined"]),
-    Case("grid-road-undefined", cfg("grid.roads", ["1", "9"]),
+    Case("grid-road-undefined", config_edit("grid.roads", ["1", "9"]),
          ["config key 'grid.roads'", "road '9' is not defined"]),
     Case("duplicate-tyre-code", yaml_text(duplicate_tyre),
          ["config.yaml", "duplicate key 'MP'"]),
-    Case("road-without-speeds", cfg("roads.G.speeds_kmh", KeyError),
+    Case("road-without-speeds", config_edit("roads.G.speeds_kmh", KeyError),
          ["config key 'roads.G.speeds_kmh'", "required key missing"]),
-    Case("road-empty-speeds", cfg("roads.G.speeds_kmh", []),
+    Case("road-empty-speeds", config_edit("roads.G.speeds_kmh", []),
          ["config key 'roads.G.speeds_kmh'", "at least 1"]),
-    Case("tyre-two-footprint-sources", cfg(f"tyres.{NX}.footprint_images", INDEX),
+    Case("tyre-two-footprint-sources", config_edit(f"tyres.{NX}.footprint_images", INDEX),
          [f"config key 'tyres.{NX}'", "exactly one of 'footprint'"]),
-    Case("tyre-tir-and-measurements", cfg(f"tyres.{NX}.tir", TIR),
+    Case("tyre-tir-and-measurements", config_edit(f"tyres.{NX}.tir", TIR),
          [f"config key 'tyres.{NX}.cleat'", "names a 'tir' property file"]),
 ]
 

@@ -15,16 +15,9 @@ import hashlib
 import shutil
 
 import pytest
-from wf_project import NEW_TYRE, Project, output_text, set_key
+from wf_project import NEW_TYRE, Project, config_edit, output_text
 
 INDEX = "data/footprint_images/index.csv"
-
-
-def _config(key, value):
-    def edit(p):
-        set_key(p.config, key, value)
-        p.write_config()
-    return edit
 
 
 def _remove(rel):
@@ -61,11 +54,11 @@ CASES = {
         [f"{INDEX}, data row", "tyre MP, Fz_N 4000",
          "data/footprint_images/MP_4000N_missing.png does not exist"]),
     "cleat-key-names-missing-file": (
-        _config("tyres.MP.cleat", "data/cleat/MP_new.csv"),
+        config_edit("tyres.MP.cleat", "data/cleat/MP_new.csv"),
         ["config key 'tyres.MP.cleat'", "data/cleat/MP_new.csv does not exist"]),
     # one per kind of named file
     "stiffness-key-names-missing-file": (
-        _config(f"tyres.{NEW_TYRE}.stiffness", f"data/stiffness/{NEW_TYRE}_v2.csv"),
+        config_edit(f"tyres.{NEW_TYRE}.stiffness", f"data/stiffness/{NEW_TYRE}_v2.csv"),
         [f"config key 'tyres.{NEW_TYRE}.stiffness'", f"data/stiffness/{NEW_TYRE}_v2.csv does not exist"]),
     "footprint-table-removed": (
         _remove("data/footprint/BT.csv"),
@@ -77,7 +70,7 @@ CASES = {
         _remove("data/footprint_images/MP_2000N.png"),
         [f"{INDEX}, data row", "data/footprint_images/MP_2000N.png does not exist"]),
     "road-key-names-missing-file": (
-        _config("roads.1.file", "data/road/measured.csv"),
+        config_edit("roads.1.file", "data/road/measured.csv"),
         ["config key 'roads.1.file'", "data/road/measured.csv does not exist"]),
     "published-table-removed": (
         _remove("data/published/houben2006_totals.csv"),

@@ -15,7 +15,7 @@ import re
 import numpy as np
 import pandas as pd
 import pytest
-from wf_project import Project, assert_ok
+from wf_project import TYRES, Project, assert_ok
 
 from runflat import studies as st
 
@@ -166,8 +166,8 @@ def test_html_report_holds_every_figure_and_table_with_a_caption(run):
     result = run.run("--report", "report.html")
     assert_ok(result)
     entries = dict(_REPORT_ENTRY.findall(run.file("report.html").read_text()))
-    # the clone still holds the figures of the small study's tyre NX, which this study dropped
-    dropped = [t for t in ("NX",) if t not in run.config["tyres"]]
+    # the clone still holds the figures of the small study's tyres this study dropped (NX)
+    dropped = [t for t in TYRES if t not in run.config["tyres"]]
     expected = sorted(str(p.relative_to(run.path)) for p in run.file("results").rglob("*")
                       if (p.suffix == ".png"
                           or (p.suffix == ".csv" and p.parent.name in ("tables", "uncertainty",

@@ -141,6 +141,15 @@ def set_key(cfg, dotted, value):
     return cfg
 
 
+def config_edit(key, value):
+    """An edit of a :class:`Project`: set (or, with ``value=KeyError``, delete) config key
+    ``key`` (dotted, see :func:`set_key`) and write its config.yaml."""
+    def edit(p):
+        set_key(p.config, key, value)
+        p.write_config()
+    return edit
+
+
 class Project:
     """A copy of the workflow with its own config.yaml and data/ (see the module docstring)."""
 
@@ -173,10 +182,7 @@ class Project:
         """
         shutil.copytree(other.path, path, symlinks=True, ignore=shutil.ignore_patterns(
             "snakemake-*.out", "locks", "local-cluster"))
-        p = cls.__new__(cls)
-        p.path = Path(path)
-        p.config = copy.deepcopy(other.config)
-        return p
+        return cls.existing(path, copy.deepcopy(other.config))
 
     # ------------------------------------------------------------------ config
     def write_config(self, config=None, text=None):

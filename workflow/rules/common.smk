@@ -48,9 +48,27 @@ KEEP_SERIES = bool(config["simulation"]["keep_series"])
 RUN_FLAT_OF = {t: bool(b["run_flat"]) for t, b in config["tyres"].items()}
 
 
+def reduced_file(tyre, road, kind):
+    """A tyre x road's reduced file of `kind` (metrics, psd, spectra), from a tyre or tyre_road job.
+
+    Names and patterns alike: `tyre="{tyre}"` gives the wildcard.
+    """
+    return f"results/reduced/{tyre}_road{road}_{kind}.parquet"
+
+
+def basic_curve_file(tyre, road):
+    """The basic curve of one tyre on one road."""
+    return f"results/basic_curves/{tyre}_road{road}.parquet"
+
+
+def runs_dir(tyre, road):
+    """The kept series of one tyre on one road (with `simulation.keep_series`)."""
+    return f"results/runs/{tyre}_road{road}"
+
+
 def series_file(tyre, road, speed, mass):
     """Run file of a grid point's time series (written only with `simulation.keep_series`)."""
-    return f"results/runs/{tyre}_road{road}/{mass}kg_{speed}kmh.parquet"
+    return f"{runs_dir(tyre, road)}/{mass}kg_{speed}kmh.parquet"
 
 
 def sim_point(tyre, road, speed, mass):
@@ -75,17 +93,12 @@ def reduced_files(grid, kind):
     files = []
     for g in grid:
         if JOB_SIZE != "grid_point":  # tyre, tyre_road: a file per tyre x road
-            f = f"results/reduced/{g['tyre']}_road{g['road']}_{kind}.parquet"
+            f = reduced_file(g["tyre"], g["road"], kind)
         else:
             f = f"results/reduced/{g['mass']}kg/{g['tyre']}_road{g['road']}_{g['speed']}kmh_{kind}.parquet"
         if f not in files:
             files.append(f)
     return files
-
-
-def reduced_by_road(kind, roads):
-    """Outputs of kind `kind` of one tyre's job over `roads` (the tyre_road file names)."""
-    return [f"results/reduced/{{tyre}}_road{r}_{kind}.parquet" for r in roads]
 
 
 def not_one_of(names):
@@ -104,7 +117,7 @@ def series_outputs(grid):
     out = []
     for g in grid:
         if JOB_SIZE != "grid_point":
-            f = f"results/runs/{g['tyre']}_road{g['road']}"
+            f = runs_dir(g["tyre"], g["road"])
         else:
             f = series_file(g["tyre"], g["road"], g["speed"], g["mass"])
         if f not in out:

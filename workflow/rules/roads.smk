@@ -97,7 +97,7 @@ if JOB_SIZE == "grid_point":
             tyre="results/tyres/{tyre}.json",
             road="results/roads/road{road}.parquet",
         output:
-            "results/basic_curves/{tyre}_road{road}.parquet",
+            basic_curve_file("{tyre}", "{road}"),
         log:
             "results/logs/basic_curve/{tyre}_road{road}.log",
         benchmark:
@@ -137,5 +137,5 @@ FINAL += [
     "results/figures/roads/road_psd.png",
     "results/figures/roads/basic_curves.png",
 ]
-FINAL += expand("results/basic_curves/{tyre}_road{road}.parquet", tyre=TYRES, road=ROADS)
+FINAL += [basic_curve_file(t, r) for t in TYRES for r in ROADS]
 FINAL += expand("results/roads/road{road}.crg", road=ROADS + OBSTACLES)

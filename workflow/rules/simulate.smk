@@ -28,10 +28,10 @@ RUN_ANALYSIS = dict(
 DURABILITY = config["analysis"]["durability"]
 # the kernel's source: a changed kernel is recompiled (its cache is keyed on the source)
 KERNEL_SOURCE = _kernel_source_hash()
-# an ordinary input, not ancient(): compile_kernel reruns only when the kernel's source changed,
-# and then every simulation must rerun too. (With ancient(), Snakemake
-# would also skip the simulations' own rerun checks, e.g. an edited param, while
-# compile_kernel is due: it masks the jobs downstream of a job that will run.)
+# an ordinary input, not ancient(): compile_kernel reruns only when the kernel's source
+# changed, and then every simulation must rerun too. (With ancient(), Snakemake would also
+# skip the simulations' own rerun checks, e.g. an edited param, while compile_kernel is due:
+# it masks the jobs downstream of a job that will run.)
 KERNEL = "results/kernel/compiled.txt"
 
 
@@ -60,11 +60,12 @@ if JOB_SIZE == "tyre":
             tyre="results/tyres/{tyre}.json",
             roads=[f"results/roads/road{r}.parquet" for r in ROADS],
         output:
-            metrics=reduced_by_road("metrics", ROADS),
-            psd=reduced_by_road("psd", ROADS),
-            spectra=reduced_by_road("spectra", ROADS),
-            basic_curve=[f"results/basic_curves/{{tyre}}_road{r}.parquet" for r in ROADS],
-            **({"series": [directory(f"results/runs/{{tyre}}_road{r}") for r in ROADS]}
+            # the files of the tyre_road jobs this job stands for
+            metrics=[reduced_file("{tyre}", r, "metrics") for r in ROADS],
+            psd=[reduced_file("{tyre}", r, "psd") for r in ROADS],
+            spectra=[reduced_file("{tyre}", r, "spectra") for r in ROADS],
+            basic_curve=[basic_curve_file("{tyre}", r) for r in ROADS],
+            **({"series": [directory(runs_dir("{tyre}", r)) for r in ROADS]}
                if KEEP_SERIES else {}),
         wildcard_constraints:
             tyre="[A-Za-z][A-Za-z0-9]*",  # a tyre code (schema), never "<code>_road<N>"
@@ -99,11 +100,11 @@ if JOB_SIZE in ("tyre", "tyre_road"):
             tyre="results/tyres/{tyre}.json",
             roads=["results/roads/road{road}.parquet"],
         output:
-            metrics="results/reduced/{tyre}_road{road}_metrics.parquet",
-            psd="results/reduced/{tyre}_road{road}_psd.parquet",
-            spectra="results/reduced/{tyre}_road{road}_spectra.parquet",
-            basic_curve="results/basic_curves/{tyre}_road{road}.parquet",
-            **({"series": directory("results/runs/{tyre}_road{road}")} if KEEP_SERIES else {}),
+            metrics=reduced_file("{tyre}", "{road}", "metrics"),
+            psd=reduced_file("{tyre}", "{road}", "psd"),
+            spectra=reduced_file("{tyre}", "{road}", "spectra"),
+            basic_curve=basic_curve_file("{tyre}", "{road}"),
+            **({"series": directory(runs_dir("{tyre}", "{road}"))} if KEEP_SERIES else {}),
         wildcard_constraints:
             # job_size tyre: any road name (schema: letters and digits) but a grid road's
             **({"road": not_one_of(ROADS)} if JOB_SIZE == "tyre" else {}),
@@ -131,7 +132,7 @@ if JOB_SIZE == "grid_point":
         input:
             kernel=KERNEL,
             tyre="results/tyres/{tyre}.json",
-            basic_curve="results/basic_curves/{tyre}_road{road}.parquet",
+            basic_curve=basic_curve_file("{tyre}", "{road}"),
         output:
             metrics="results/reduced/{mass}kg/{tyre}_road{road}_{speed}kmh_metrics.parquet",
             psd="results/reduced/{mass}kg/{tyre}_road{road}_{speed}kmh_psd.parquet",

@@ -43,8 +43,8 @@ default-resources:
 # grid_point run; comments: jobs, longest wall time, largest script RSS).
 # Memory = 1.5 x (script RSS + 370 MB for the job's two Snakemake processes and srun),
 # rounded up to 100 MB, at least 800 MB (a job of under a second is not sampled: the RSS
-# of 3-6 MB below is Snakemake's first sample); time limit 10 x the longest job, at least 5 min (jobs take
-# 0.2-6 s on an idle machine); both doubled on the retry.
+# of 3-6 MB below is Snakemake's first sample); time limit 10 x the longest job, at least
+# 5 min (jobs take 0.2-6 s on an idle machine); both doubled on the retry.
 set-resources:
   analyse_obstacles:     {mem_mb: "900 * attempt", runtime: "5 * attempt"}   # 1 jobs, <= 2.8 s, <= 227 MB
   analyse_roads:         {mem_mb: "900 * attempt", runtime: "5 * attempt"}   # 1 jobs, <= 1.7 s, <= 183 MB
